@@ -1,0 +1,27 @@
+# conda-forge environment for the course (alternative to the pip route in README.md).
+#   conda env create -f environment.yml && conda activate anim-course
+#   jupyter lab notebooks/
+# Keep the package names in step with pyproject.toml: tests/test_packaging.py checks it.
+name: anim-course
+channels:
+  - conda-forge
+dependencies:
+  - python=3.11
+  - numpy>=1.26
+  - scipy>=1.11
+  - matplotlib>=3.8
+  - ipywidgets>=8.1
+  - pyvista>=0.44
+  - scikit-image>=0.22
+  - jupyterlab>=4.0
+  - ipykernel>=6.25
+  # test extra
+  - pytest>=7.4
+  - pytest-xdist>=3.5
+  - nbval>=0.11
+  - hypothesis>=6.90
+  - pip
+  - pip:
+      # the jupyter extra of pyvista (trame, anywidget, …) and the course package itself
+      - "pyvista[jupyter]>=0.44"
+      - -e .
