@@ -1,0 +1,125 @@
+"""Key polygons for the blending demonstrations (all generated, counter-clockwise)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._checks import check_int, check_positive, check_scalar
+
+__all__ = ["regular_polygon", "rotate", "arm", "star", "short_edge_pair", "polygon_area"]
+
+
+def polygon_area(P) -> float:
+    """Unsigned area of a polygon (shoelace formula).
+
+    Examples
+    --------
+    >>> polygon_area(regular_polygon(4, 1.0))
+    2.0
+    """
+    P = np.asarray(P, dtype=float)
+    x, y = P[:, 0], P[:, 1]
+    return float(abs(0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)))
+
+
+def regular_polygon(n: int, r: float = 1.0, center=(0.0, 0.0), phase: float = 0.0) -> np.ndarray:
+    """A regular n-gon of circumradius r (vertex 0 at angle ``phase``).
+
+    Examples
+    --------
+    >>> regular_polygon(4).round(12)[1]
+    array([0., 1.])
+    """
+    n = check_int(n, "n", low=3)
+    r = check_positive(r, "r")
+    a = phase + 2 * np.pi * np.arange(n) / n
+    return np.asarray(center, float) + r * np.column_stack([np.cos(a), np.sin(a)])
+
+
+def rotate(P, angle: float, center=None) -> np.ndarray:
+    """``P`` rotated by ``angle`` (radians) about ``center`` (default: its centroid)."""
+    P = np.asarray(P, dtype=float)
+    c = P.mean(axis=0) if center is None else np.asarray(center, float)
+    ca, sa = np.cos(angle), np.sin(angle)
+    R = np.array([[ca, -sa], [sa, ca]])
+    return (P - c) @ R.T + c
+
+
+def arm(bend: float, length: float = 3.0, width: float = 0.6, n_seg: int = 4) -> np.ndarray:
+    """Outline of a two-segment arm bent at the elbow by ``bend`` radians.
+
+    The upper arm lies along +x from the shoulder at the origin; the forearm is rotated by
+    ``bend`` about the elbow. Each side of each segment has ``n_seg`` vertices, so arms with
+    different bends have the same vertex count and correspondence: a natural test of
+    linear (shrinks at the elbow) vs intrinsic (keeps the forearm's length) blending.
+
+    Examples
+    --------
+    >>> arm(0.0).shape
+    (18, 2)
+    """
+    bend = check_scalar(bend, "bend", low=-np.pi * 0.9, high=np.pi * 0.9)
+    n_seg = check_int(n_seg, "n_seg", low=1)
+    h = check_positive(width, "width") / 2
+    if h * np.tan(abs(bend) / 2) >= length / n_seg:
+        raise ValueError(
+            f"`bend` = {bend:.3g} rad is too sharp for this arm: the elbow's mitre would "
+            f"overlap the next vertex (need width/2·tan(|bend|/2) < length/n_seg)"
+        )
+    s = np.linspace(0, length, n_seg + 1)
+
+    def forearm(p):  # rotate forearm points about the elbow (length, 0)
+        q = p - [length, 0.0]
+        c, si = np.cos(bend), np.sin(bend)
+        return q @ np.array([[c, -si], [si, c]]).T + [length, 0.0]
+
+    # Counter-clockwise outline: bottom of the upper arm, the elbow's outer vertex, bottom
+    # of the forearm to the tip, back along the top of the forearm, the elbow's inner
+    # vertex, top of the upper arm. The two elbow vertices sit on the bisector of the bend
+    # (a mitre joint), so the outline stays a simple polygon for any bend.
+    half = bend / 2
+    off = np.array([-np.sin(half), np.cos(half)]) * h / np.cos(half)
+    elbow = np.array([length, 0.0])
+    up_bot = np.column_stack([s[:-1], np.full(n_seg, -h)])
+    fo_bot = forearm(np.column_stack([length + s[1:], np.full(n_seg, -h)]))
+    tip_top = forearm(np.array([[2 * length, h]]))
+    fo_top = forearm(np.column_stack([length + s[::-1][1:-1], np.full(n_seg - 1, h)]))
+    up_top = np.column_stack([s[::-1][1:], np.full(n_seg, h)])
+    return np.vstack([up_bot, elbow - off, fo_bot, tip_top, fo_top, elbow + off, up_top])
+
+
+def star(n_points: int = 5, r_out: float = 1.0, r_in: float = 0.45, phase: float = np.pi / 2) -> np.ndarray:
+    """A star polygon with ``2·n_points`` vertices (alternating outer and inner radius)."""
+    n_points = check_int(n_points, "n_points", low=3)
+    a = phase + np.pi * np.arange(2 * n_points) / n_points
+    r = np.where(np.arange(2 * n_points) % 2 == 0, r_out, r_in)
+    return np.column_stack([r * np.cos(a), r * np.sin(a)])
+
+
+def short_edge_pair(delta: float = 0.05, length: float = 0.25):
+    """Two nearly identical key polygons whose short edge has an unstable direction.
+
+    A 2×1 rectangle whose top edge carries a thin spike of ``length`` that doubles back
+    on the edge. In A the spike leans ``delta`` radians up, in B ``delta`` down: the keys
+    differ by less than ``2·length·sin(delta)``, yet the turning angles at the spike jump
+    from about +π to about −π. Interpolating them swings the spike through the *forward*
+    direction, so the in-between grows a feature that neither key has: the notes'
+    drawback that short edges (短边) make intrinsic blending distort.
+
+    Examples
+    --------
+    >>> A, B = short_edge_pair()
+    >>> float(np.abs(A - B).max()) < 0.03
+    True
+    """
+    delta = check_scalar(delta, "delta", low=0.0, high=0.5, low_inclusive=False)
+    length = check_positive(length, "length")
+    if length >= 0.5:
+        raise ValueError(f"`length` must be < 0.5 (the spike must fit), got {length}")
+    base = np.array([1.2, 1.0])
+
+    def key(sign):
+        tip = base + length * np.array([np.cos(sign * delta), np.sin(sign * delta)])
+        return np.array([[0, 0], [2, 0], [2, 1], base, tip, [0, 1]], float)
+
+    return key(+1), key(-1)
