@@ -123,7 +123,8 @@ def check_answer(
     'answer is off by a constant factor of 0.5 (a missing factor 2?)'
     """
     if answer is None or answer is Ellipsis:
-        return Feedback(False, f"{name} is not answered yet: replace `...` with your value")
+        who = "not answered yet" if name == "answer" else f"{name} is not answered yet"
+        return Feedback(False, f"{who}: replace `...` with your value")
     exp = np.asarray(expected, dtype=float)
     try:
         ans = np.asarray(answer, dtype=float)

@@ -107,6 +107,17 @@ _PACKAGES = [
 ]
 
 
+class EnvironmentReport(dict):
+    """The report of :func:`environment_check`: a dict with a one-line repr."""
+
+    def __repr__(self) -> str:
+        n = len(self.get("problems", []))
+        return f"<environment check: {n} problem(s)>" if n else "<environment check: all good>"
+
+    def _repr_pretty_(self, p, cycle) -> None:
+        p.text(repr(self))
+
+
 def environment_check(verbose: bool = True) -> dict:
     """Report the versions the course runs on and say plainly what is missing.
 
@@ -153,14 +164,14 @@ def environment_check(verbose: bool = True) -> dict:
         problems.append("vtk is missing: 3D scenes cannot render (pip install vtk)")
     if not os.environ.get("DISPLAY") and not os.environ.get("VTK_DEFAULT_OPENGL_WINDOW"):
         problems.append("no display and no VTK_DEFAULT_OPENGL_WINDOW: 3D may fail to render")
-    report = {
+    report = EnvironmentReport({
         "python": sys.version.split()[0],
         "versions": versions,
         "problems": problems,
         "pyvista_backend": pyvista_backend(),
         "static": is_static(),
         "kernel": _in_kernel(),
-    }
+    })
     if verbose:
         print(f"anim_course environment – Python {report['python']}")
         for label, v in versions.items():
@@ -191,6 +202,14 @@ def _png_bytes(fig: Figure, dpi: float | None = None) -> bytes:
     return buf.getvalue()
 
 
+def _encode_rgba(rgba) -> bytes:
+    from PIL import Image as PILImage
+
+    buf = io.BytesIO()
+    PILImage.fromarray(rgba).save(buf, format="png", compress_level=1)
+    return buf.getvalue()
+
+
 class FigurePanel:
     """A matplotlib figure rendered into an ``ipywidgets.Image`` and redrawn in place.
 
@@ -208,7 +227,11 @@ class FigurePanel:
     Notes
     -----
     Update the artists (``line.set_data``, ``patch.set_xy``) and call :meth:`refresh`;
-    rebuilding a figure on every slider tick is what makes panels feel slow.
+    rebuilding a figure on every slider tick is what makes panels feel slow. For the
+    fastest updates declare the artists that change with :meth:`set_animated`: the rest
+    of the figure (axes, ticks, labels, key shapes) is then drawn once and kept as a
+    background, and a refresh only draws the changing artists over it (blitting). Call
+    :meth:`invalidate` after changing anything else (axis limits, static artists).
     """
 
     def __init__(self, fig: Figure | None = None, *, figsize=(6, 4), dpi: float = 90):
@@ -220,16 +243,49 @@ class FigurePanel:
         self.dpi = dpi
         self.widget = widgets.Image(format="png")
         self.render_ms = 0.0
+        self._animated: list = []
+        self._background = None
+
+    def set_animated(self, *artists) -> None:
+        """Declare the artists that change between refreshes (enables blitting)."""
+        for a in artists:
+            a.set_animated(True)
+        self._animated.extend(artists)
+        self._background = None
+
+    def invalidate(self) -> None:
+        """Forget the cached background (after changing limits or static artists)."""
+        self._background = None
+
+    def _render(self) -> bytes:
+        import numpy as np
+
+        if not self._animated:
+            return _png_bytes(self.fig, self.dpi)
+        canvas = self.fig.canvas
+        if self._background is None:
+            if self.fig.dpi != self.dpi:
+                self.fig.set_dpi(self.dpi)
+            canvas.draw()  # animated artists are left out of a normal draw
+            if self.fig.get_layout_engine() is not None:
+                self.fig.set_layout_engine("none")  # freeze the layout found by that draw
+            self._background = canvas.copy_from_bbox(self.fig.bbox)
+        else:
+            canvas.restore_region(self._background)
+        for a in self._animated:
+            if a.get_visible():
+                self.fig.draw_artist(a)
+        return _encode_rgba(np.asarray(canvas.buffer_rgba()))
 
     def refresh(self) -> None:
         """Redraw the figure into the widget."""
         t0 = time.perf_counter()
-        self.widget.value = _png_bytes(self.fig, self.dpi)
+        self.widget.value = self._render()
         self.render_ms = 1e3 * (time.perf_counter() - t0)
 
     def png(self) -> bytes:
         """The current picture as PNG bytes."""
-        return _png_bytes(self.fig, self.dpi)
+        return self._render()
 
     def _repr_png_(self) -> bytes:
         return self.png()

@@ -1,0 +1,172 @@
+"""Figures and interactive panels for notebook 01_blending."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import ui
+from .intrinsic import blend_steps, linear_blend
+from .shapes import polygon_area
+from .turtle import to_turtle
+
+__all__ = ["draw_polygon", "draw_turtle", "BlendExplorer", "plot_area_over_t", "plot_filmstrip"]
+
+KEY_STYLE = dict(color="0.6", lw=1.0, ls="--")
+COLOURS = {"linear": "#d95f02", "intrinsic": "#1b9e77", "A": "#7570b3", "B": "#e7298a"}
+
+
+def _closed(P):
+    P = np.asarray(P, float)
+    return np.vstack([P, P[:1]])
+
+
+def draw_polygon(ax, P, closed=True, **kw):
+    """Draw a polygon outline (closed by default) and return the Line2D."""
+    Q = _closed(P) if closed else np.asarray(P, float)
+    (line,) = ax.plot(Q[:, 0], Q[:, 1], **kw)
+    return line
+
+
+def draw_turtle(ax, P, *, label_lengths=True, label_angles=True, colour="#1b9e77"):
+    """Draw a polygon as a turtle walk: start point, α0, edge lengths Li and turning angles θi."""
+    tt = to_turtle(P)
+    P = np.asarray(P, float)
+    draw_polygon(ax, P, color=colour, lw=2)
+    n = len(P)
+    scale = float(np.ptp(P, axis=0).max())
+    centre = P.mean(axis=0)
+    box = dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.85)
+    for i in range(n):
+        a, b = P[i], P[(i + 1) % n]
+        ax.annotate("", xy=a + 0.55 * (b - a), xytext=a,
+                    arrowprops=dict(arrowstyle="-|>", color=colour, lw=1.5))
+        if label_lengths:
+            m = 0.5 * (a + b)
+            out = np.array([b[1] - a[1], a[0] - b[0]]) / max(np.hypot(*(b - a)), 1e-12)
+            if np.dot(out, m - centre) < 0:  # keep labels outside the polygon
+                out = -out
+            ax.text(*(m + 0.12 * scale * out), f"$L_{i}$ = {tt.L[i]:.2f}", fontsize=9,
+                    ha="center", va="center", color="0.15", bbox=box)
+    if label_angles:
+        for i in range(1, n):
+            d = P[i] - centre
+            d = d / max(np.hypot(*d), 1e-12)
+            ax.text(*(P[i] + 0.12 * scale * d), rf"$\theta_{i}$ = {np.degrees(tt.theta[i - 1]):.0f}°",
+                    fontsize=9, color="#7570b3", ha="center", va="center", bbox=box)
+    ax.plot(*P[0], "ko", ms=6)
+    d0 = P[0] - centre
+    d0 = d0 / max(np.hypot(*d0), 1e-12)
+    ax.text(*(P[0] + 0.14 * scale * d0), rf"$P_0$, $\alpha_0$ = {np.degrees(tt.alpha0):.0f}°",
+            fontsize=9, ha="center", va="center", bbox=box)
+    ax.set_aspect("equal")
+    ax.margins(0.22)
+    return tt
+
+
+def _limits(*polys, pad=0.15):
+    pts = np.vstack([np.asarray(p, float) for p in polys])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    span = float((hi - lo).max())
+    c = 0.5 * (lo + hi)
+    r = 0.5 * span * (1 + pad)
+    return (c[0] - r, c[0] + r), (c[1] - r, c[1] + r)
+
+
+class BlendExplorer(ui.Explorer):
+    """Linear vs intrinsic blending side by side, with a t slider and a tweak switch.
+
+    Left: linear vertex interpolation (1−t)A + tB. Right: intrinsic interpolation of
+    α0, θi, Li, with edge tweaking on or off (off: the open turtle path and its gap are
+    drawn in red). The readout shows the closure error, both areas and the tweak status.
+    """
+
+    def __init__(self, A, B, t: float = 0.5, tweak: bool = True, *, figsize=(9, 4.2), dpi=80):
+        self.A = np.asarray(A, float)
+        self.B = np.asarray(B, float)
+        panel, (ax_l, ax_i) = ui.figure_panel(1, 2, figsize=figsize, dpi=dpi)
+        self.ax = (ax_l, ax_i)
+        xl, yl = _limits(self.A, self.B, blend_steps(self.A, self.B, 0.5, tweak=False).path)
+        self.lines = {}
+        for ax, name in ((ax_l, "linear"), (ax_i, "intrinsic")):
+            draw_polygon(ax, self.A, **KEY_STYLE)
+            draw_polygon(ax, self.B, **KEY_STYLE)
+            ax.set_xlim(*xl)
+            ax.set_ylim(*yl)
+            ax.set_aspect("equal")
+            (self.lines[name],) = ax.plot([], [], color=COLOURS[name], lw=2.2)
+            (self.lines[name + "_v"],) = ax.plot([], [], "o", color=COLOURS[name], ms=3)
+        (self.gap,) = ax_i.plot([], [], color="#b3261e", lw=2.5, solid_capstyle="round")
+        self.titles = (ax_l.set_title("linear vertex interpolation"),
+                       ax_i.set_title("intrinsic (turtle) interpolation"))
+        panel.set_animated(*self.lines.values(), self.gap, *self.titles)
+        controls = {"t": ui.slider("t", 0.0, 1.0, 0.01, t),
+                    "tweak": ui.toggle("edge tweaking (边长调整)", tweak)}
+        super().__init__(self._update, controls, panel)
+
+    def _update(self, t, tweak):
+        lin = linear_blend(self.A, self.B, t)
+        steps = blend_steps(self.A, self.B, t, tweak=tweak)
+        Q = _closed(lin)
+        self.lines["linear"].set_data(Q[:, 0], Q[:, 1])
+        self.lines["linear_v"].set_data(lin[:, 0], lin[:, 1])
+        path = steps.path if not tweak else _closed(steps.vertices)
+        self.lines["intrinsic"].set_data(path[:, 0], path[:, 1])
+        self.lines["intrinsic_v"].set_data(steps.vertices[:, 0], steps.vertices[:, 1])
+        if tweak:
+            self.gap.set_data([], [])
+        else:
+            g = np.vstack([steps.path[-1], steps.path[0]])
+            self.gap.set_data(g[:, 0], g[:, 1])
+        self.titles[0].set_text(f"linear, area {polygon_area(lin):.3f}")
+        self.titles[1].set_text(
+            f"intrinsic{' + tweak' if tweak else ' (no tweak)'}, area {polygon_area(steps.vertices):.3f}")
+        diag = {
+            "t": round(t, 3),
+            "closure error |P_end − P0|": steps.closure_error,
+            "area A": polygon_area(self.A),
+            "area linear": polygon_area(lin),
+            "area intrinsic": polygon_area(steps.vertices),
+        }
+        if steps.system is not None:
+            diag["max |S_i|"] = float(np.abs(steps.system.S).max())
+        if steps.warnings:
+            diag["warning"] = "; ".join(steps.warnings)
+        elif not tweak and steps.closure_error > 1e-9:
+            diag["warning"] = "the polygon does not close (red gap): switch edge tweaking on"
+        return diag
+
+
+def plot_area_over_t(ax, A, B, n: int = 51):
+    """Area of the in-between polygon against t, linear vs intrinsic."""
+    ts = np.linspace(0, 1, n)
+    lin = [polygon_area(linear_blend(A, B, t)) for t in ts]
+    intr = [polygon_area(blend_steps(A, B, t).vertices) for t in ts]
+    ax.plot(ts, lin, color=COLOURS["linear"], lw=2, label="linear")
+    ax.plot(ts, intr, color=COLOURS["intrinsic"], lw=2, label="intrinsic + tweak")
+    ax.set_xlabel("t")
+    ax.set_ylabel("area")
+    ax.legend()
+    return ts, np.array(lin), np.array(intr)
+
+
+def plot_filmstrip(axes, A, B, ts=(0, 0.25, 0.5, 0.75, 1.0)):
+    """Rows of in-betweens: ``axes`` is a (2, len(ts)) grid, linear on top, intrinsic below."""
+    A = np.asarray(A, float)
+    B = np.asarray(B, float)
+    rows = [("linear", [linear_blend(A, B, t) for t in ts]),
+            ("intrinsic", [blend_steps(A, B, t).vertices for t in ts])]
+    xl, yl = _limits(A, B, *rows[0][1], *rows[1][1])
+    for i, (name, polys) in enumerate(rows):
+        for j, (t, P) in enumerate(zip(ts, polys)):
+            ax = axes[i, j]
+            draw_polygon(ax, P, color=COLOURS[name], lw=2)
+            ax.fill(*_closed(P).T, color=COLOURS[name], alpha=0.15)
+            ax.set_xlim(*xl)
+            ax.set_ylim(*yl)
+            ax.set_aspect("equal")
+            ax.set_xticks([])
+            ax.set_yticks([])
+            if i == 0:
+                ax.set_title(f"t = {t:g}")
+    axes[0, 0].set_ylabel("linear")
+    axes[1, 0].set_ylabel("intrinsic")

@@ -1,0 +1,36 @@
+"""Blending (notebook 01): the t-slider update must feel live (< 50 ms at 100 vertices).
+
+Figures: one update of the linear-vs-intrinsic panel (blend computation + redraw into the
+image widget) with the kit's blitting, against the same panel redrawn in full each time;
+and the blend computation alone.
+"""
+
+import pathlib
+import sys
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+from harness import Case, main  # noqa: E402
+
+from anim_course.blending import arm, intrinsic_blend, linear_blend, resample_polygon  # noqa: E402
+from anim_course.blending.widgets import BlendExplorer  # noqa: E402
+
+A = resample_polygon(arm(0.0), 100)
+B = resample_polygon(arm(np.deg2rad(120)), 100)
+explorer = BlendExplorer(A, B)
+full = BlendExplorer(A, B)
+full.panels[0]._animated = []  # the same panel without blitting: every refresh redraws all
+ts = iter(np.tile(np.linspace(0.0, 1.0, 37), 1000))
+
+CASES = [
+    Case("t-slider update, 100 vertices (full redraw)", lambda: full.set(t=float(next(ts)))),
+    Case("t-slider update, 100 vertices (blitting)", lambda: explorer.set(t=float(next(ts))),
+         baseline="t-slider update, 100 vertices (full redraw)", target_ms=50),
+    Case("linear_blend, 100 vertices", lambda: linear_blend(A, B, 0.37), repeat=50),
+    Case("intrinsic_blend + edge tweaking, 100 vertices", lambda: intrinsic_blend(A, B, 0.37),
+         baseline="linear_blend, 100 vertices", repeat=50),
+]
+
+if __name__ == "__main__":
+    main(CASES, "blending")
