@@ -62,8 +62,36 @@ def test_animation_html_caps_frames():
         pt.set_data([i], [i])
 
     html = ui.animation_html(fig, draw, 200, max_frames=10)
-    assert "<script" in html.data
-    assert len(set(seen)) == 10 and max(seen) == 199
+    assert "<script" in html.data and "http" not in html.data  # self-contained, offline
+    assert html.data.count("iVBORw0KGgo") == 11  # 10 PNG frames + the first one shown
+    assert set(seen) >= set(np.linspace(0, 199, 10).round().astype(int)) and max(seen) == 199
+
+
+def test_animation_html_blitting_matches_full_redraw():
+    import base64, io, re
+    from matplotlib.figure import Figure
+    from PIL import Image
+
+    def make():
+        fig = Figure(figsize=(2, 2))
+        ax = fig.subplots()
+        ax.set_xlim(0, 5)
+        ax.set_ylim(0, 5)
+        (pt,) = ax.plot([0], [0], "o")
+        return fig, pt
+
+    frames = []
+    for blit in (False, True):
+        fig, pt = make()
+        html = ui.animation_html(fig, lambda i: pt.set_data([i], [i]), 5,
+                                 artists=[pt] if blit else None).data
+        b64 = re.findall(r'"(iVBORw0KGgo[^"]+)"', html)
+        frames.append([np.asarray(Image.open(io.BytesIO(base64.b64decode(x)))) for x in b64])
+    assert len(frames[0]) == len(frames[1]) == 5
+    for a, b in zip(*frames):
+        assert np.abs(a.astype(int) - b.astype(int)).mean() < 2.0
+    with pytest.raises(ValueError, match="default_mode"):
+        ui.animation_html(make()[0], lambda i: None, 3, default_mode="bounce")
 
 
 def test_pyvista_backend_static_under_tests(monkeypatch):

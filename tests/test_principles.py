@@ -1,0 +1,112 @@
+"""Principles of animation (lectures 01–02): easing, squash & stretch, arcs, timing."""
+
+import numpy as np
+import pytest
+
+from anim_course.principles import (
+    DERIVED_PRINCIPLES, EASINGS, PRINCIPLES, arc_path, back_in, bouncing_ball, ease,
+    follow_through, held_value, overlapping_chain, sample_times, smoothstep, spacing, speed,
+    squash_stretch, straight_path,
+)
+
+
+@pytest.mark.parametrize("kind", list(EASINGS))
+def test_easings_start_at_0_end_at_1(kind):
+    assert ease(0.0, kind) == pytest.approx(0.0, abs=1e-12)
+    assert ease(1.0, kind) == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("kind, start, end", [
+    ("ease in (slow in)", 0.0, None), ("ease out (slow out)", None, 0.0),
+    ("ease in-out", 0.0, 0.0), ("smoothstep", 0.0, 0.0), ("linear", 1.0, 1.0)])
+def test_slow_in_slow_out_slopes(kind, start, end):
+    v = speed(np.array([0.0, 1.0]), kind)
+    if start is not None:
+        assert v[0] == pytest.approx(start, abs=1e-3)
+    if end is not None:
+        assert v[1] == pytest.approx(end, abs=1e-3)
+
+
+def test_spacing_chart_is_monotone_and_bunched_at_the_ends():
+    x = spacing(13, "ease in-out", 3.0)
+    gaps = np.diff(x)
+    assert np.all(gaps > 0)
+    assert gaps[0] < gaps[6] and gaps[-1] < gaps[6]
+
+
+def test_smoothstep_is_the_cubic_hermite():
+    u = np.linspace(0, 1, 11)
+    np.testing.assert_allclose(smoothstep(u), 3 * u**2 - 2 * u**3)
+
+
+def test_anticipation_goes_backwards_first_by_the_analytic_amount():
+    c = 1.70158
+    u = np.linspace(0, 1, 100001)
+    s = back_in(u, c)
+    assert s.min() == pytest.approx(-4 * c**3 / (27 * (c + 1) ** 2), rel=1e-6)
+    assert u[np.argmin(s)] == pytest.approx(2 * c / (3 * (c + 1)), abs=1e-4)
+
+
+@pytest.mark.parametrize("s", [0.5, 1.0, 1.7])
+def test_squash_stretch_preserves_area_and_volume(s):
+    sx, sy = squash_stretch(s)
+    assert sx * sy == pytest.approx(1.0)
+    a, b, c = squash_stretch(s, dim=3)
+    assert a * b * c == pytest.approx(1.0)
+    with pytest.raises(ValueError, match="`dim`"):
+        squash_stretch(s, dim=4)
+    with pytest.raises(ValueError, match="`stretch`"):
+        squash_stretch(-s)
+
+
+def test_bouncing_ball_physics():
+    run = bouncing_ball(duration=2.0, fps=600, h0=1.0, restitution=0.5)
+    assert np.all(run.y >= 0) and run.y[0] == 1.0
+    # first impact at sqrt(2h/g), the next apex at e² h0
+    t1 = np.sqrt(2 / 9.81)
+    assert run.y[np.searchsorted(run.t, t1) + 2] < 0.02
+    second = run.y[(run.t > t1 + 0.01) & (run.t < t1 + 2 * 0.5 * np.sqrt(2 * 9.81) / 9.81)]
+    assert second.max() == pytest.approx(0.25, rel=1e-3)
+    assert run.stretch.min() < 1.0 < run.stretch.max()  # squashed on contact, stretched in flight
+
+
+def test_frame_sampling_and_holding():
+    for fps in (6, 12, 24, 60):
+        t = sample_times(2.0, fps)
+        assert len(t) == 2 * fps + 1 and t[-1] == pytest.approx(2.0)
+    held = held_value(np.sin, np.linspace(0, 1, 1000), 6)
+    assert len(np.unique(held)) == 7  # only 7 distinct pictures in a second at 6 fps
+
+
+def test_arc_keeps_the_radius_straight_line_cuts_the_corner():
+    u = np.linspace(0, 1, 21)
+    arc = arc_path([1, 0], [-1, 0.0], [0, 0], u)
+    np.testing.assert_allclose(np.hypot(*arc.T), 1.0)
+    line = straight_path([1, 0], [-1, 0.0], u)
+    assert np.hypot(*line.T).min() < 0.05
+
+
+def test_follow_through_overshoots_and_settles():
+    d = np.r_[np.linspace(0, 1, 30), np.ones(300)]
+    x = follow_through(d, 1 / 30, freq=2.0, zeta=0.3)
+    assert x.max() > 1.02 and abs(x[-1] - 1) < 1e-3
+    chain = overlapping_chain(d, 1 / 30, n_links=3)
+    peaks = chain.argmax(axis=0)
+    assert np.all(np.diff(peaks[1:]) > 0)  # each link peaks later than the one before
+
+
+def test_fourteen_principles_listed():
+    assert len(PRINCIPLES) == 12 and len(DERIVED_PRINCIPLES) == 2
+    names = {e for e, _ in PRINCIPLES + DERIVED_PRINCIPLES}
+    assert "Slow In and Slow Out" in names and "Depth of Field" in names
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="`u`"):
+        ease(1.5)
+    with pytest.raises(ValueError, match="`kind` must be one of"):
+        ease(0.5, "bouncy")
+    with pytest.raises(ValueError, match="`fps`"):
+        sample_times(1.0, 0)
+    with pytest.raises(ValueError, match="`pivot`"):
+        arc_path([1, 0], [0, 1], [1, 0], 0.5)
