@@ -24,4 +24,6 @@ dependencies:
   - pip:
       # the jupyter extra of pyvista (trame, anywidget, …) and the course package itself
       - "pyvista[jupyter]>=0.44"
+      # real-browser tests drive the system Chromium (never a downloaded browser)
+      - playwright>=1.40
       - -e .

@@ -1,0 +1,100 @@
+"""Fixtures for real-browser tests: JupyterLab on loopback driven by Debian's Chromium.
+
+The tests are skipped (not failed), with the reason, only when no Chromium binary or no
+Playwright package can be found. JupyterLab serves a temporary copy of the notebooks, so
+running them in the browser never writes outputs into the repository.
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                 "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync", "--no-first-run"]
+
+
+def chromium_path() -> str | None:
+    for name in (os.environ.get("ANIM_COURSE_CHROMIUM"), "chromium", "chromium-browser",
+                 "/usr/bin/chromium"):
+        if name and shutil.which(name):
+            return shutil.which(name)
+    return None
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="session")
+def browser():
+    exe = chromium_path()
+    if exe is None:
+        pytest.skip("no Chromium found (apt-get install chromium); browser tests skipped")
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        pytest.skip("playwright is not installed (pip install playwright); browser tests skipped")
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=exe, args=CHROMIUM_ARGS)
+        yield b
+        b.close()
+
+
+@pytest.fixture(scope="session")
+def screenshot_dir():
+    d = pathlib.Path(tempfile.mkdtemp(prefix="anim-course-shots-"))
+    print(f"\nbrowser screenshots: {d}")
+    return d
+
+
+@pytest.fixture(scope="session")
+def lab_server():
+    """JupyterLab on 127.0.0.1, no token, serving a copy of notebooks/."""
+    work = pathlib.Path(tempfile.mkdtemp(prefix="anim-course-lab-"))
+    shutil.copytree(ROOT / "notebooks", work / "notebooks")
+    port = free_port()
+    env = dict(os.environ, ANIM_COURSE_PYVISTA_BACKEND="static")
+    env.pop("ANIM_COURSE_TESTING", None)
+    log = open(work / "lab.log", "w")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ip", "127.0.0.1",
+         "--port", str(port), "--ServerApp.token=", "--ServerApp.password=",
+         "--ServerApp.disable_check_xsrf=True", "--allow-root", "--LabApp.news_url=",
+         f"--ServerApp.root_dir={work}"],
+        stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+    url = f"http://127.0.0.1:{port}"
+    deadline = time.time() + 60
+    while time.time() < deadline:
+        try:
+            urllib.request.urlopen(url + "/api/status", timeout=2)
+            break
+        except Exception:
+            if proc.poll() is not None:
+                raise RuntimeError(f"JupyterLab exited: {(work / 'lab.log').read_text()[-2000:]}")
+            time.sleep(0.5)
+    else:
+        os.killpg(proc.pid, signal.SIGTERM)
+        raise RuntimeError("JupyterLab did not start within 60 s")
+    yield url
+    os.killpg(proc.pid, signal.SIGTERM)  # stop the server (and its kernels) by its PID
+    try:
+        proc.wait(timeout=20)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+    log.close()
+    shutil.rmtree(work, ignore_errors=True)

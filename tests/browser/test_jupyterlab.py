@@ -1,0 +1,85 @@
+"""Every notebook in JupyterLab, in a real browser: runs without errors, its widgets
+render, and moving its main slider changes the figure within 2 s."""
+
+from __future__ import annotations
+
+import pathlib
+import time
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+NOTEBOOKS = sorted(p.name for p in (ROOT / "notebooks").glob("*.ipynb"))
+
+pytestmark = pytest.mark.browser
+
+
+def run_all(page, url, name, timeout_s=240):
+    page.goto(f"{url}/lab/workspaces/t-{name[:2]}/tree/notebooks/{name}?reset")
+    page.wait_for_selector("text=| Idle", timeout=90_000)
+    page.click("li.lm-MenuBar-item:has-text('Run')")
+    page.click("li.lm-Menu-item[data-command='runmenu:run-all']")
+    page.wait_for_timeout(1500)
+    deadline = time.time() + timeout_s
+    while time.time() < deadline:
+        busy = page.evaluate(
+            """() => [...document.querySelectorAll('.jp-Notebook .jp-InputPrompt')]
+                      .filter(e => e.textContent.includes('*')).length""")
+        unrun = page.evaluate(
+            """() => [...document.querySelectorAll('.jp-Notebook .jp-CodeCell .jp-InputPrompt')]
+                      .filter(e => e.textContent.trim() === '[ ]:' || e.textContent.trim() === '').length""")
+        if busy == 0 and unrun == 0 and page.locator("text=| Idle").count() > 0:
+            return
+        page.wait_for_timeout(1000)
+    raise AssertionError(f"{name}: cells still running after {timeout_s} s")
+
+
+def errors_shown(page):
+    return page.evaluate(
+        """() => [...document.querySelectorAll('.jp-OutputArea-output')]
+                  .filter(e => (e.getAttribute('data-mime-type') || '').includes('stderr')
+                               && /Traceback|Error:/.test(e.textContent))
+                  .map(e => e.textContent.slice(0, 300))""")
+
+
+def main_panel(page):
+    """Index of the first output that holds both a slider and an image (an Explorer)."""
+    return page.evaluate(
+        """() => [...document.querySelectorAll('.jp-OutputArea-output')]
+                  .findIndex(e => e.querySelector('.widget-slider') && e.querySelector('img'))""")
+
+
+def image_src(page, idx):
+    return page.evaluate(
+        f"""() => [...document.querySelectorAll('.jp-OutputArea-output')][{idx}]
+                   .querySelector('img').src.slice(-400)""")
+
+
+@pytest.mark.parametrize("name", NOTEBOOKS)
+def test_notebook_in_jupyterlab(browser, lab_server, screenshot_dir, name):
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    try:
+        run_all(page, lab_server, name)
+        errs = errors_shown(page)
+        assert not errs, f"{name}: error output in the browser: {errs}"
+        n_sliders = page.locator(".jp-OutputArea .widget-slider").count()
+        idx = main_panel(page)
+        assert n_sliders > 0 and idx >= 0, f"{name}: no slider/panel rendered"
+        before = image_src(page, idx)
+        out = page.locator(".jp-OutputArea-output").nth(idx)
+        out.scroll_into_view_if_needed()
+        handle = out.locator(".widget-slider .noUi-handle").first
+        handle.focus()
+        for _ in range(6):
+            handle.press("ArrowRight")
+        t0 = time.time()
+        changed = False
+        while time.time() - t0 < 2.0:
+            if image_src(page, idx) != before:
+                changed = True
+                break
+            page.wait_for_timeout(100)
+        page.screenshot(path=str(screenshot_dir / f"{name}.png"))
+        assert changed, f"{name}: moving the main slider did not change the figure within 2 s"
+    finally:
+        page.close()
