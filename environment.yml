@@ -26,4 +26,6 @@ dependencies:
       - "pyvista[jupyter]>=0.44"
       # real-browser tests drive the system Chromium (never a downloaded browser)
       - playwright>=1.40
+      # MathJax served from the course website itself (tools/build_site.py)
+      - jupyter-server-mathjax>=0.2.6
       - -e .
