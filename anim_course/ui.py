@@ -793,7 +793,20 @@ def show(obj: Any, **kw) -> Any:
     except Exception:  # pragma: no cover - pyvista missing is reported by environment_check
         pv = None
     if pv is not None and isinstance(obj, pv.Plotter):
-        return obj.show(jupyter_backend=kw.pop("jupyter_backend", pyvista_backend()), **kw)
+        backend = kw.pop("jupyter_backend", pyvista_backend())
+        if backend == "html" and is_static():
+            # exported page: embed the whole scene (vtk.js viewer and data) in an iframe,
+            # rotatable in the browser with no kernel and no network
+            from IPython.display import HTML
+
+            page = obj.trame.export_html(None).getvalue()
+            src = page.replace("&", "&amp;").replace('"', "&quot;")
+            w, h = obj.window_size
+            display(HTML(f'<iframe srcdoc="{src}" style="width:{w}px;max-width:100%;'
+                         f'height:{h}px;border:1px solid #ddd"></iframe>'))
+            obj.close()
+            return None
+        return obj.show(jupyter_backend=backend, **kw)
     if pv is not None and isinstance(obj, pv.DataSet):
         return obj.plot(jupyter_backend=kw.pop("jupyter_backend", pyvista_backend()), **kw)
     display(obj)
