@@ -185,10 +185,29 @@ def environment_check(verbose: bool = True) -> dict:
                 print("  ✘ " + p)
         else:
             print("Everything the course needs is here. ✔")
-        if _in_kernel():
-            print("If the slider below does not appear, widgets are not rendering in this "
-                  "front end (see the README, 'Troubleshooting').")
+        if _in_kernel() and not is_static():
+            _widget_probe()
     return report
+
+
+def _widget_probe() -> None:
+    """Show a line that reads "widgets render here" only where widgets really render.
+
+    The output carries a widget view and a plain-text fallback: a front end that can
+    draw widgets shows the green widget, one that cannot shows the fallback, which says
+    what to do.
+    """
+    from IPython.display import display
+
+    probe = widgets.HTML("<span style='color:#1b7f3b'>✔ Interactive widgets render in this "
+                         "front end: sliders and Play buttons will work.</span>")
+    display({
+        "application/vnd.jupyter.widget-view+json": {
+            "model_id": probe.model_id, "version_major": 2, "version_minor": 0},
+        "text/plain": ("✘ Interactive widgets do NOT render in this front end: sliders will be "
+                       "missing. Open the notebook in JupyterLab or Notebook 7 from the course "
+                       "environment (README, 'Troubleshooting'), or read the static website."),
+    }, raw=True)
 
 
 # ---------------------------------------------------------------------------------------
