@@ -20,6 +20,7 @@ dependencies:
   - pytest-xdist>=3.5
   - nbval>=0.11
   - hypothesis>=6.90
+  - voila>=0.5
   - pip
   - pip:
       # the jupyter extra of pyvista (trame, anywidget, …) and the course package itself

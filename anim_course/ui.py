@@ -523,12 +523,11 @@ class Explorer:
 
     def set(self, **values: Any) -> None:
         """Set controls programmatically (as a student moving sliders would)."""
-        for k, v in values.items():
-            if k not in self.controls:
-                raise KeyError(f"no control named {k!r}; controls are {list(self.controls)}")
-        hold = self.controls
-        for k, v in values.items():
-            w = hold[k]
+        unknown = [k for k in values if k not in self.controls]
+        if unknown:
+            raise KeyError(f"no control named {unknown[0]!r}; controls are {list(self.controls)}")
+        for k, v in values.items():  # set all values first, then update once
+            w = self.controls[k]
             if self.run_button is None:
                 w.unobserve(self._on_change, names="value")
             try:
