@@ -1,0 +1,323 @@
+"""Beier–Neely field morphing (基于线对的图像morphing) by inverse mapping.
+
+For one line pair, a destination pixel X is expressed relative to the destination line
+PQ and re-built relative to the source line P'Q' (lecture 04, feature-based morphing):
+
+    u = (X − P)·(Q − P) / ‖Q − P‖²
+    v = (X − P)·Perp(Q − P) / ‖Q − P‖
+    X' = P' + u (Q' − P') + v Perp(Q' − P') / ‖Q' − P'‖
+
+With several pairs, X' is the weighted mean of the X'_i, with the weight
+
+    w_i = (length_i^p / (a + dist_i))^b
+
+where dist_i is the distance from X to the segment P_iQ_i. Everything is vectorised over
+pixels × lines; pixels are processed in blocks to bound memory.
+
+Lines are arrays of shape ``(n, 2, 2)``: ``lines[i] = [P_i, Q_i]`` with points ``(x, y)``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from anim_course._checks import (
+    as_array,
+    check_choice,
+    check_int,
+    check_positive,
+    check_unit_interval,
+)
+from anim_course.morphing.image import _as_image, _same_shape, cross_dissolve, pixel_grid, resample
+
+__all__ = ["check_lines", "interpolate_lines", "field_map", "field_warp", "field_morph"]
+
+def check_lines(lines, name: str = "lines", *, dim: int = 2) -> np.ndarray:
+    """Validate a set of directed segments of shape ``(n, 2, dim)``; refuse zero lengths.
+
+    Examples
+    --------
+    >>> check_lines([[[0, 0], [1, 0]]]).shape
+    (1, 2, 2)
+    """
+    L = as_array(lines, name)
+    if L.ndim == 2 and L.shape == (2, dim):
+        L = L[None]
+    if L.ndim != 3 or L.shape[1:] != (2, dim) or L.shape[0] < 1:
+        raise ValueError(
+            f"`{name}` must have shape (n, 2, {dim}) (n segments [P, Q]), got shape {L.shape}"
+        )
+    length = np.linalg.norm(L[:, 1] - L[:, 0], axis=1)
+    scale = max(1.0, float(np.abs(L).max()))
+    zero = np.flatnonzero(length <= 1e-12 * scale)
+    if zero.size:
+        raise ValueError(f"`{name}` has zero-length segment(s) at index {zero.tolist()}: "
+                         "P and Q must differ")
+    return L
+
+
+def _check_pair(lines0, lines1, n0: str, n1: str):
+    A = check_lines(lines0, n0)
+    B = check_lines(lines1, n1)
+    if A.shape != B.shape:
+        raise ValueError(f"`{n0}` and `{n1}` must have the same number of line pairs, "
+                         f"got {A.shape[0]} and {B.shape[0]}")
+    return A, B
+
+
+def _perp(d):
+    # Perp((x, y)) = (-y, x): perpendicular of the same length
+    return np.stack([-d[..., 1], d[..., 0]], axis=-1)
+
+
+def interpolate_lines(lines0, lines1, t, method: str = "endpoints") -> np.ndarray:
+    """The in-between lines at ``t`` (直线插值).
+
+    Parameters
+    ----------
+    lines0, lines1 : array_like, shape (n, 2, 2)
+    t : float in [0, 1]
+    method : {"endpoints", "midpoint"}
+        ``"endpoints"`` interpolates P and Q linearly (a rotating line gets *shorter*
+        half-way); ``"midpoint"`` interpolates the midpoint, the orientation (along the
+        shorter turn) and the length, which keeps the length in between.
+
+    Returns
+    -------
+    ndarray, shape (n, 2, 2)
+
+    Examples
+    --------
+    >>> a = [[[-1, 0], [1, 0]]]; b = [[[0, -1], [0, 1]]]      # a quarter turn
+    >>> L = interpolate_lines(a, b, 0.5, "endpoints")
+    >>> round(float(np.linalg.norm(L[0, 1] - L[0, 0])), 4)    # shortened from 2
+    1.4142
+    >>> L = interpolate_lines(a, b, 0.5, "midpoint")
+    >>> round(float(np.linalg.norm(L[0, 1] - L[0, 0])), 4)
+    2.0
+    """
+    A, B = _check_pair(lines0, lines1, "lines0", "lines1")
+    t = check_unit_interval(t, "t")
+    method = check_choice(method, "method", ["endpoints", "midpoint"])
+    if method == "endpoints":
+        return (1.0 - t) * A + t * B
+    m0, m1 = A.mean(axis=1), B.mean(axis=1)
+    d0, d1 = A[:, 1] - A[:, 0], B[:, 1] - B[:, 0]
+    l0, l1 = np.linalg.norm(d0, axis=1), np.linalg.norm(d1, axis=1)
+    th0 = np.arctan2(d0[:, 1], d0[:, 0])
+    dth = np.angle(np.exp(1j * (np.arctan2(d1[:, 1], d1[:, 0]) - th0)))  # shorter turn
+    m = (1.0 - t) * m0 + t * m1
+    length = (1.0 - t) * l0 + t * l1
+    th = th0 + t * dth
+    half = 0.5 * length[:, None] * np.stack([np.cos(th), np.sin(th)], axis=1)
+    out = np.stack([m - half, m + half], axis=1)
+    # exact end values (no round-off from the polar form)
+    if t == 0.0:
+        return A.copy()
+    if t == 1.0:
+        return B.copy()
+    return out
+
+
+def _line_frames(L):
+    """P, d = Q − P, |d|² and the unit normal n = Perp(d)/|d| of every line."""
+    P = L[:, 0]
+    d = L[:, 1] - P
+    L2 = np.einsum("ij,ij->i", d, d)
+    n = _perp(d) / np.sqrt(L2)[:, None]
+    return P, d, L2, n
+
+
+def _field_maps(shape, dst, srcs, a, b, p, dtype=np.float32):
+    """Inverse maps of the field warps dst → each of ``srcs`` on the pixel grid.
+
+    The sums run over the lines in the displacement form
+    X' − X = Σ_i w_i [(P'_i − P_i) + u_i (d'_i − d_i) + v_i (n'_i − n_i)] / Σ_i w_i,
+    (equal to the weighted mean of the X'_i, since X = P_i + u_i d_i + v_i n_i), so an
+    unchanged line contributes exactly zero and identical line sets give exactly the
+    identity. u, v and the weights are shared by every source line set; the per-pixel
+    work is done in ``dtype`` (float32 by default: 1e-4 px at 512 px, twice as fast).
+    """
+    H, W = int(shape[0]), int(shape[1])
+    n_lines = dst.shape[0]
+    P, d, L2, n = _line_frames(dst)
+    L = np.sqrt(L2)
+    x = np.arange(W, dtype=float)
+    # u = (X − P)·d/|d|²,  v = (X − P)·n: separable in x and y on the pixel grid
+    ux = (x[:, None] * (d[:, 0] / L2)).astype(dtype)
+    vx = (x[:, None] * n[:, 0]).astype(dtype)
+    Lp = (L**p).astype(dtype)
+    Ld = L.astype(dtype)
+    deltas = []
+    for S in srcs:
+        Ps, ds, _, ns = _line_frames(S)
+        deltas.append(tuple(arr.astype(dtype) for arr in (Ps - P, ds - d, ns - n)))
+    outs = [pixel_grid((H, W)) for _ in srcs]
+    rows = max(1, (1 << 18) // max(1, W * n_lines))
+    for r0 in range(0, H, rows):  # blocks of rows (memory); vectorised inside
+        y = np.arange(r0, min(H, r0 + rows), dtype=float)
+        uy = (y[:, None] * (d[:, 1] / L2) - np.einsum("ij,ij->i", P, d) / L2).astype(dtype)
+        vy = (y[:, None] * n[:, 1] - np.einsum("ij,ij->i", P, n)).astype(dtype)
+        u = (uy[:, None, :] + ux[None, :, :]).reshape(-1, n_lines)
+        v = (vy[:, None, :] + vx[None, :, :]).reshape(-1, n_lines)
+        # dist to the segment: |v| beside it; |X − P| if u < 0; |X − Q| if u > 1
+        e = np.maximum(u, 0, dtype=dtype)
+        np.minimum(e, 1, out=e)
+        np.subtract(u, e, out=e)
+        e *= Ld
+        np.multiply(e, e, out=e)
+        e += v * v
+        np.sqrt(e, out=e)
+        # weight = (length^p / (a + dist))^b
+        e += dtype(a)
+        w = np.divide(Lp, e, out=e)
+        if b == 0:
+            w.fill(1)
+        elif b == 2:
+            np.multiply(w, w, out=w)
+        elif b != 1:
+            np.power(w, dtype(b), out=w)
+        wsum = w.sum(axis=1, dtype=float)[:, None]
+        wu = np.multiply(w, u, out=u)
+        wv = np.multiply(w, v, out=v)
+        for out, (dP, dd, dn) in zip(outs, deltas):
+            D = w @ dP + wu @ dd + wv @ dn
+            blk = out[r0:r0 + len(y)].reshape(-1, 2)
+            blk += D / wsum
+    return outs
+
+
+def _check_abp(a, b, p):
+    a = check_positive(a, "a")
+    b = check_positive(b, "b", allow_zero=True)
+    p = check_positive(p, "p", allow_zero=True)
+    return a, b, p
+
+
+def field_map(shape, src_lines, dst_lines, *, a: float = 1.0, b: float = 2.0, p: float = 0.5):
+    """The inverse map of the field warp: for every destination pixel its source point.
+
+    Parameters
+    ----------
+    shape : tuple
+        ``(H, W)`` of the destination image.
+    src_lines, dst_lines : array_like, shape (n, 2, 2)
+        Corresponding directed segments in the source and the destination.
+    a, b, p : float, optional
+        Weight parameters of ``w = (length^p / (a + dist))^b``: ``a > 0`` (larger = smoother,
+        less precise near the lines), ``b`` (falloff with distance, typically 0.5–2),
+        ``p`` (influence of the length, typically 0–1).
+
+    Returns
+    -------
+    ndarray, shape (H, W, 2)
+        Source point ``(x, y)`` of every destination pixel.
+
+    Examples
+    --------
+    >>> L = [[[2, 2], [8, 2]], [[2, 8], [8, 6]]]
+    >>> bool(np.allclose(field_map((10, 10), L, L), pixel_grid((10, 10))))
+    True
+    """
+    S, D = _check_pair(src_lines, dst_lines, "src_lines", "dst_lines")
+    a, b, p = _check_abp(a, b, p)
+    return _field_maps(tuple(shape)[:2], D, [S], a, b, p)[0]
+
+
+def field_warp(image, src_lines, dst_lines, *, a: float = 1.0, b: float = 2.0,
+               p: float = 0.5, order: int = 1, mode: str = "nearest"):
+    """Beier–Neely field warp of ``image`` by inverse mapping (逆向映射).
+
+    Every destination pixel X reads the source at the weighted mean of its positions
+    relative to all line pairs (see the module docstring for the equations).
+
+    Parameters
+    ----------
+    image : array_like, shape (H, W) or (H, W, C)
+    src_lines, dst_lines : array_like, shape (n, 2, 2)
+        Line pairs ``[P, Q]`` (``(x, y)`` points) in the source and destination.
+    a, b, p : float, optional
+        Weight parameters, ``w = (length^p / (a + dist))^b``.
+    order : int, optional
+        Resampling order (1 = bilinear).
+    mode : str, optional
+        Border mode of :func:`scipy.ndimage.map_coordinates`.
+
+    Returns
+    -------
+    ndarray of float, same shape as ``image``
+
+    Raises
+    ------
+    ValueError
+        Different numbers of lines, zero-length lines, ``a <= 0`` or negative ``b``, ``p``.
+
+    References
+    ----------
+    Beier, T., Neely, S. "Feature-based image metamorphosis." SIGGRAPH 1992, 35–42.
+
+    Examples
+    --------
+    >>> img = np.random.default_rng(1).random((16, 16))
+    >>> src = [[[4, 4], [12, 4]]]; dst = [[[6, 4], [14, 4]]]   # shift right by 2
+    >>> out = field_warp(img, src, dst)
+    >>> bool(np.allclose(out[:, 6:], img[:, 4:-2]))
+    True
+    """
+    img = _as_image(image, "image")
+    coords = field_map(img.shape, src_lines, dst_lines, a=a, b=b, p=p)
+    return resample(img, coords, order=order, mode=mode)
+
+
+def field_morph(I0, I1, lines0, lines1, t, line_interp: str = "endpoints", *,
+                a: float = 1.0, b: float = 2.0, p: float = 0.5, order: int = 1,
+                return_parts: bool = False):
+    """Beier–Neely morph of ``I0`` into ``I1`` at ``t``.
+
+    The in-between lines L(t) are interpolated (:func:`interpolate_lines`), I0 is warped
+    from ``lines0`` to L(t), I1 from ``lines1`` to L(t), and the two warped images are
+    cross-dissolved. The weights depend only on L(t), so they are computed once and
+    shared by both warps.
+
+    Parameters
+    ----------
+    I0, I1 : array_like
+        Source and destination images (same shape).
+    lines0, lines1 : array_like, shape (n, 2, 2)
+        Corresponding line pairs in I0 and I1.
+    t : float in [0, 1]
+    line_interp : {"endpoints", "midpoint"}
+    a, b, p : float, optional
+        Weight parameters.
+    return_parts : bool, optional
+        Also return the two warped images and the in-between lines.
+
+    Returns
+    -------
+    I : ndarray of float
+        The morph.
+    parts : dict, optional
+        ``{"W0": ..., "W1": ..., "lines": ...}`` when ``return_parts``.
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(2)
+    >>> A, B = rng.random((12, 12)), rng.random((12, 12))
+    >>> L0 = [[[2, 2], [9, 3]]]; L1 = [[[3, 2], [9, 5]]]
+    >>> bool(np.allclose(field_morph(A, B, L0, L1, 0.0), A))
+    True
+    """
+    A = _as_image(I0, "I0")
+    B = _as_image(I1, "I1")
+    _same_shape(A, B, "I0", "I1")
+    t = check_unit_interval(t, "t")
+    S0, S1 = _check_pair(lines0, lines1, "lines0", "lines1")
+    a, b, p = _check_abp(a, b, p)
+    Lt = interpolate_lines(S0, S1, t, line_interp)
+    C0, C1 = _field_maps(A.shape[:2], Lt, [S0, S1], a, b, p)
+    W0 = resample(A, C0, order=order)
+    W1 = resample(B, C1, order=order)
+    out = cross_dissolve(W0, W1, t)
+    if return_parts:
+        return out, {"W0": W0, "W1": W1, "lines": Lt}
+    return out

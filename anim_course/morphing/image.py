@@ -1,0 +1,399 @@
+"""Image morphing (图像变形/渐变): cross-dissolve, forward vs inverse mapping, mesh morphing.
+
+The pipeline of the lecture (04-2Dmorphing): feature correspondence (特征对应) → geometric
+transform (几何变换) → the correspondences C0 : I_S → I_D and C1 : I_D → I_S → the warps
+
+    W0(P0, t) = (1 − t) P0 + t C0(P0),     W1(P1, t) = (1 − t) C1(P1) + t P1
+
+→ colour interpolation (颜色插值) of the two aligned images (cross-dissolve, 交溶).
+
+Conventions: an image is an ``(H, W)`` or ``(H, W, C)`` array; a point is ``(x, y)`` =
+(column, row), as in ``skimage.transform``. A *map* is an ``(H, W, 2)`` array of points.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+from scipy.interpolate import LinearNDInterpolator
+
+from anim_course._checks import as_array, check_int, check_unit_interval, describe
+
+__all__ = [
+    "cross_dissolve",
+    "pixel_grid",
+    "resample",
+    "inverse_map",
+    "forward_map",
+    "regular_mesh",
+    "catmull_rom_surface",
+    "mesh_warp",
+    "mesh_morph",
+]
+
+
+def _as_image(image, name: str) -> np.ndarray:
+    img = as_array(image, name, ndim=(2, 3))
+    if img.shape[0] < 2 or img.shape[1] < 2:
+        raise ValueError(f"`{name}` must be at least 2×2 pixels, got shape {img.shape}")
+    return img
+
+
+def _same_shape(a: np.ndarray, b: np.ndarray, na: str, nb: str) -> None:
+    if a.shape != b.shape:
+        raise ValueError(
+            f"`{na}` and `{nb}` must have the same shape, got {a.shape} and {b.shape}"
+        )
+
+
+def cross_dissolve(I0, I1, t):
+    """Cross-dissolve (交溶) two images: ``I = (1 − t) I0 + t I1``.
+
+    Parameters
+    ----------
+    I0, I1 : array_like, shape (H, W) or (H, W, C)
+        The two images (same shape).
+    t : float in [0, 1]
+        The morph parameter.
+
+    Returns
+    -------
+    ndarray of float
+        The blended image.
+
+    Raises
+    ------
+    ValueError
+        If the shapes differ or ``t`` is outside [0, 1].
+
+    References
+    ----------
+    Wolberg, G. "Image morphing: a survey." The Visual Computer 14 (1998): 360–372.
+
+    Examples
+    --------
+    >>> cross_dissolve([[0.0, 1.0], [1.0, 0.0]], [[1.0, 1.0], [1.0, 1.0]], 0.25)
+    array([[0.25, 1.  ],
+           [1.  , 0.25]])
+    """
+    A = _as_image(I0, "I0")
+    B = _as_image(I1, "I1")
+    _same_shape(A, B, "I0", "I1")
+    t = check_unit_interval(t, "t")
+    # colour interpolation of the lecture: I = (1 - t) I0 + t I1
+    return (1.0 - t) * A + t * B
+
+
+def pixel_grid(shape) -> np.ndarray:
+    """The ``(H, W, 2)`` map of every pixel's own point ``(x, y)`` (the identity map).
+
+    Examples
+    --------
+    >>> pixel_grid((2, 3))[1, 2]
+    array([2., 1.])
+    """
+    H, W = int(shape[0]), int(shape[1])
+    y, x = np.mgrid[0:H, 0:W].astype(float)
+    return np.stack([x, y], axis=-1)
+
+
+def resample(image, coords, *, order: int = 1, mode: str = "nearest", cval: float = 0.0):
+    """Sample ``image`` at the points ``coords`` (inverse mapping, 逆向映射).
+
+    Parameters
+    ----------
+    image : array_like, shape (H, W) or (H, W, C)
+    coords : array_like, shape (h, w, 2)
+        For every output pixel the source point ``(x, y)`` to read.
+    order : int, optional
+        Spline order of :func:`scipy.ndimage.map_coordinates` (1 = bilinear).
+    mode : str, optional
+        How points outside the image are read (``"nearest"`` repeats the border).
+
+    Returns
+    -------
+    ndarray of float, shape (h, w) or (h, w, C)
+
+    Examples
+    --------
+    >>> img = np.arange(6.0).reshape(2, 3)
+    >>> resample(img, pixel_grid((2, 3)) + [1, 0], mode="nearest")
+    array([[1., 2., 2.],
+           [4., 5., 5.]])
+    """
+    img = _as_image(image, "image")
+    c = as_array(coords, "coords", ndim=3)
+    if c.shape[-1] != 2:
+        raise ValueError(f"`coords` must have shape (h, w, 2), got {c.shape}")
+    order = check_int(order, "order", low=0, high=5)
+    rc = np.stack([c[..., 1], c[..., 0]])  # map_coordinates wants (row, col)
+    if img.ndim == 2:
+        return ndimage.map_coordinates(img, rc, order=order, mode=mode, cval=cval)
+    out = np.empty(c.shape[:2] + (img.shape[2],))
+    for k in range(img.shape[2]):  # loop over colour channels only
+        out[..., k] = ndimage.map_coordinates(img[..., k], rc, order=order, mode=mode,
+                                              cval=cval)
+    return out
+
+
+def inverse_map(image, inverse, *, order: int = 1, mode: str = "nearest"):
+    """Warp by inverse mapping: scan the *destination* pixels, read the source.
+
+    ``inverse`` is a function taking ``(N, 2)`` destination points to ``(N, 2)`` source
+    points. Every destination pixel gets exactly one value: no holes, no overlaps.
+
+    Examples
+    --------
+    >>> img = np.eye(3)
+    >>> inverse_map(img, lambda X: X).tolist() == img.tolist()
+    True
+    """
+    img = _as_image(image, "image")
+    X = pixel_grid(img.shape).reshape(-1, 2)
+    src = np.asarray(inverse(X), dtype=float).reshape(img.shape[0], img.shape[1], 2)
+    return resample(img, src, order=order, mode=mode)
+
+
+def forward_map(image, forward, *, fill: float = np.nan):
+    """Warp by forward mapping (正向映射): scan the *source* pixels, copy each to its target.
+
+    Every source pixel is sent to ``forward(X)`` rounded to the nearest pixel.
+    Destination pixels that receive nothing are *holes* (空洞), those that receive
+    several are *overlaps* (重叠; their values are averaged).
+
+    Parameters
+    ----------
+    image : array_like, shape (H, W) or (H, W, C)
+    forward : callable
+        ``forward(X)`` maps ``(N, 2)`` source points ``(x, y)`` to destination points.
+    fill : float, optional
+        Value written into holes (NaN by default so they show).
+
+    Returns
+    -------
+    out : ndarray
+        The warped image.
+    hits : ndarray of int, shape (H, W)
+        How many source pixels landed on each destination pixel (0 = hole, ≥ 2 = overlap).
+
+    Examples
+    --------
+    >>> out, hits = forward_map(np.ones((4, 4)), lambda X: 2 * X)
+    >>> int((hits == 0).sum())   # magnifying by 2 leaves holes
+    12
+    """
+    img = _as_image(image, "image")
+    H, W = img.shape[:2]
+    X = pixel_grid(img.shape).reshape(-1, 2)
+    Y = np.rint(np.asarray(forward(X), dtype=float).reshape(-1, 2))
+    ok = np.isfinite(Y).all(1) & (Y[:, 0] >= 0) & (Y[:, 0] < W) & (Y[:, 1] >= 0) & (Y[:, 1] < H)
+    idx = (Y[ok, 1].astype(int) * W + Y[ok, 0].astype(int))
+    hits = np.bincount(idx, minlength=H * W)
+    flat = img.reshape(H * W, -1)[ok]
+    sums = np.stack([np.bincount(idx, flat[:, k], minlength=H * W)
+                     for k in range(flat.shape[1])], axis=-1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out = sums / hits[:, None]
+    out[hits == 0] = fill
+    out = out.reshape(img.shape)
+    return out, hits.reshape(H, W)
+
+
+# ---------------------------------------------------------------------------------------
+# Mesh (grid) morphing
+# ---------------------------------------------------------------------------------------
+
+
+def regular_mesh(shape, nx: int, ny: int) -> np.ndarray:
+    """A regular ``(ny, nx, 2)`` control mesh whose border is the image border.
+
+    Examples
+    --------
+    >>> M = regular_mesh((101, 201), 3, 2)
+    >>> M[-1, -1].tolist()
+    [200.0, 100.0]
+    """
+    nx = check_int(nx, "nx", low=2)
+    ny = check_int(ny, "ny", low=2)
+    H, W = int(shape[0]), int(shape[1])
+    x = np.linspace(0, W - 1, nx)
+    y = np.linspace(0, H - 1, ny)
+    X, Y = np.meshgrid(x, y)
+    return np.stack([X, Y], axis=-1)
+
+
+#: Catmull–Rom basis matrix: p(s) = 1/2 [1 s s² s³] M [p_{i-1} p_i p_{i+1} p_{i+2}]ᵀ
+_CR = 0.5 * np.array([[0, 2, 0, 0], [-1, 0, 1, 0], [2, -5, 4, -1], [-1, 3, -3, 1]], float)
+
+
+def _cr_matrix(n: int, samples: int) -> np.ndarray:
+    """Matrix ``(n_out, n)`` evaluating a Catmull–Rom curve through n points."""
+    s = np.linspace(0.0, n - 1.0, (n - 1) * samples + 1)
+    i = np.minimum(np.floor(s).astype(int), n - 2)
+    f = s - i
+    basis = np.stack([np.ones_like(f), f, f**2, f**3], axis=1) @ _CR  # (n_out, 4)
+    # end conditions: phantom points p_{-1} = 2 p_0 - p_1, p_n = 2 p_{n-1} - p_{n-2}
+    E = np.zeros((n + 2, n))
+    E[1:-1] = np.eye(n)
+    E[0, 0], E[0, 1] = 2.0, -1.0
+    E[-1, -1], E[-1, -2] = 2.0, -1.0
+    cols = i[:, None] + np.arange(4)[None, :]  # indices into the padded list
+    return np.einsum("ok,okn->on", basis, E[cols])
+
+
+def catmull_rom_surface(mesh, samples: int = 4) -> np.ndarray:
+    """Sample the tensor-product Catmull–Rom spline surface through a control mesh.
+
+    Parameters
+    ----------
+    mesh : array_like, shape (ny, nx, 2)
+        Control points (``(x, y)``), interpolated by the surface.
+    samples : int, optional
+        Samples per span along each direction.
+
+    Returns
+    -------
+    ndarray, shape ((ny − 1)·samples + 1, (nx − 1)·samples + 1, 2)
+
+    References
+    ----------
+    Catmull, E., Rom, R. "A class of local interpolating splines." Computer Aided
+    Geometric Design (1974): 317–326.
+
+    Examples
+    --------
+    >>> S = catmull_rom_surface(regular_mesh((11, 11), 3, 3), samples=2)
+    >>> S.shape, S[2, 2].tolist()
+    ((5, 5, 2), [5.0, 5.0])
+    """
+    M = as_array(mesh, "mesh", ndim=3)
+    if M.shape[-1] != 2 or M.shape[0] < 2 or M.shape[1] < 2:
+        raise ValueError(f"`mesh` must have shape (ny, nx, 2) with nx, ny >= 2, got {M.shape}")
+    samples = check_int(samples, "samples", low=1)
+    Ry = _cr_matrix(M.shape[0], samples)
+    Rx = _cr_matrix(M.shape[1], samples)
+    return np.einsum("ai,ijd,bj->abd", Ry, M, Rx)
+
+
+def _check_meshes(image_shape, src, dst):
+    S = as_array(src, "src_mesh", ndim=3)
+    D = as_array(dst, "dst_mesh", ndim=3)
+    if S.shape[-1] != 2 or S.shape[0] < 2 or S.shape[1] < 2:
+        raise ValueError(f"`src_mesh` must have shape (ny, nx, 2), got {S.shape}")
+    if S.shape != D.shape:
+        raise ValueError(
+            "`src_mesh` and `dst_mesh` must have the same topology (shape), "
+            f"got {S.shape} and {D.shape}"
+        )
+    H, W = image_shape[:2]
+    border = np.zeros(S.shape[:2], bool)
+    border[[0, -1], :] = True
+    border[:, [0, -1]] = True
+    tol = 1e-6 * max(H, W)
+    if np.abs(S[border] - D[border]).max() > tol:
+        raise ValueError("the mesh borders must be frozen: `src_mesh` and `dst_mesh` "
+                         "differ on their border points")
+    ref = regular_mesh((H, W), S.shape[1], S.shape[0])
+    edge = np.zeros_like(S, dtype=bool)
+    edge[:, 0, 0] = edge[:, -1, 0] = True   # left/right columns: x fixed
+    edge[0, :, 1] = edge[-1, :, 1] = True   # top/bottom rows: y fixed
+    if np.abs(S[edge] - ref[edge]).max() > tol:
+        raise ValueError("the mesh border must lie on the image border "
+                         f"(x in {{0, {W - 1}}}, y in {{0, {H - 1}}}); use regular_mesh")
+    return S, D
+
+
+def _mesh_inverse_map(shape, src, dst, samples):
+    """For every destination pixel, its source point under the mesh warp dst → src."""
+    Ss = catmull_rom_surface(src, samples).reshape(-1, 2)
+    Ds = catmull_rom_surface(dst, samples).reshape(-1, 2)
+    X = pixel_grid(shape).reshape(-1, 2)
+    # piecewise-linear inverse of the spline sampling: destination samples → source samples
+    interp = LinearNDInterpolator(Ds, Ss, fill_value=np.nan)
+    src_pts = interp(X)
+    bad = ~np.isfinite(src_pts).all(1)
+    src_pts[bad] = X[bad]  # outside the sampled hull (round-off at the frozen border)
+    return src_pts.reshape(shape[0], shape[1], 2)
+
+
+def mesh_warp(image, src_mesh, dst_mesh, *, samples: int = 4, order: int = 1):
+    """Warp ``image`` so that the control mesh ``src_mesh`` moves onto ``dst_mesh``.
+
+    Both meshes have the same topology and a frozen border on the image border (网格的
+    边界与图像边界重合而且冻结不动). The control points are interpolated by a
+    Catmull–Rom spline surface; the warp is done by inverse mapping: every destination
+    pixel is located in the sampled destination surface and reads the source image at
+    the corresponding point of the source surface.
+
+    Parameters
+    ----------
+    image : array_like, shape (H, W) or (H, W, C)
+    src_mesh, dst_mesh : array_like, shape (ny, nx, 2)
+        Control points ``(x, y)`` in the source and destination image.
+    samples : int, optional
+        Spline samples per mesh span (the inverse is piecewise linear between them).
+    order : int, optional
+        Interpolation order of the resampling.
+
+    Returns
+    -------
+    ndarray of float, same shape as ``image``
+
+    Raises
+    ------
+    ValueError
+        On meshes of different shape, or borders that are not frozen on the image border.
+
+    References
+    ----------
+    Smith, A. R. "Planar 2-pass texture mapping and warping." SIGGRAPH 1987; Wolberg, G.
+    Digital Image Warping, IEEE Computer Society Press, 1990, ch. 7.
+
+    Examples
+    --------
+    >>> img = np.random.default_rng(0).random((20, 30))
+    >>> M = regular_mesh(img.shape, 4, 3)
+    >>> bool(np.allclose(mesh_warp(img, M, M), img))
+    True
+    """
+    img = _as_image(image, "image")
+    S, D = _check_meshes(img.shape, src_mesh, dst_mesh)
+    samples = check_int(samples, "samples", low=1)
+    coords = _mesh_inverse_map(img.shape, S, D, samples)
+    return resample(img, coords, order=order)
+
+
+def mesh_morph(I0, I1, M0, M1, t, *, samples: int = 4, order: int = 1):
+    """Mesh (grid) morphing (基于网格的图像morphing) at parameter ``t``.
+
+    The lecture's steps: M = (1 − t) M_S + t M_D; warp I_S by (M_S → M) to get I0';
+    warp I_D by (M_D → M) to get I1'; blend ``(1 − t) I0' + t I1'``.
+
+    Parameters
+    ----------
+    I0, I1 : array_like
+        Source and destination images (same shape).
+    M0, M1 : array_like, shape (ny, nx, 2)
+        Their control meshes (same topology, frozen border).
+    t : float in [0, 1]
+
+    Returns
+    -------
+    ndarray of float
+
+    Examples
+    --------
+    >>> a, b = np.zeros((8, 8)), np.ones((8, 8))
+    >>> M = regular_mesh(a.shape, 3, 3)
+    >>> float(mesh_morph(a, b, M, M, 0.5).mean())
+    0.5
+    """
+    A = _as_image(I0, "I0")
+    B = _as_image(I1, "I1")
+    _same_shape(A, B, "I0", "I1")
+    t = check_unit_interval(t, "t")
+    S, D = _check_meshes(A.shape, M0, M1)
+    M = (1.0 - t) * S + t * D  # interpolated mesh M
+    W0 = mesh_warp(A, S, M, samples=samples, order=order)
+    W1 = mesh_warp(B, D, M, samples=samples, order=order)
+    return (1.0 - t) * W0 + t * W1
