@@ -234,7 +234,7 @@ def check_star_shaped(verts, faces, center=None, name: str = "a"):
     >>> try:
     ...     check_star_shaped(v, f, [1.5, 0, 0])
     ... except ValueError as e:
-    ...     print(str(e)[:38])
+    ...     print(str(e)[:37])
     mesh a is not star-shaped from centre
     """
     V, F = _check_mesh(verts, faces, name)
