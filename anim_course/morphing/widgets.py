@@ -1,0 +1,406 @@
+"""Interactive panels of the morphing notebook (02_morphing).
+
+The numerical work is in :mod:`anim_course.morphing`; this module only loads the sample
+images and draws: static figures (the kernel-free form) and :class:`anim_course.ui.Explorer`
+panels whose ``update`` changes artists in place.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from anim_course import ui
+from anim_course.morphing import fields, image, star, volume
+
+__all__ = [
+    "face_pair",
+    "draw_lines",
+    "pipeline_figure",
+    "field_morph_explorer",
+    "morph_animation",
+    "line_interpolation_figure",
+    "forward_inverse_figure",
+    "mesh_pair",
+    "mesh_morph_explorer",
+    "star_pair",
+    "overlay_plotter",
+    "star_morph_explorer",
+    "volume_pair",
+    "volume_explorer",
+    "star_strip",
+]
+
+
+def face_pair(size: int = 256):
+    """The astronaut's face and Chelsea the cat (scikit-image data, offline) with line pairs.
+
+    Returns
+    -------
+    I0, I1 : ndarray (size, size, 3) in [0, 1]
+    lines0, lines1 : ndarray (6, 2, 2)
+        Corresponding lines ``[P, Q]`` (``(x, y)`` pixels): eye line, nose, mouth, the two
+        sides of the face and the forehead.
+    """
+    from skimage import data
+    from skimage.transform import resize
+
+    a = resize(data.astronaut()[20:240, 130:350], (size, size), anti_aliasing=True)
+    b = resize(data.chelsea()[0:300, 70:370], (size, size), anti_aliasing=True)
+    L0 = np.array([[[76, 94], [146, 96]], [[112, 96], [112, 124]], [[94, 146], [134, 146]],
+                   [[64, 80], [72, 150]], [[166, 80], [158, 150]], [[84, 56], [140, 56]]], float)
+    L1 = np.array([[[70, 100], [226, 118]], [[150, 112], [168, 205]], [[146, 224], [192, 222]],
+                   [[14, 60], [40, 200]], [[250, 84], [240, 204]], [[70, 22], [212, 30]]], float)
+    s = size / 256.0
+    return a, b, L0 * s, L1 * s
+
+
+def draw_lines(ax, lines, color="yellow", numbers=True, lw=2.0):
+    """Draw directed line segments (arrows P → Q) on an image axis; returns the artists."""
+    arts = []
+    for i, (P, Q) in enumerate(np.asarray(lines)):
+        (ln,) = ax.plot([P[0], Q[0]], [P[1], Q[1]], "-", color=color, lw=lw)
+        (hd,) = ax.plot([Q[0]], [Q[1]], "o", color=color, ms=4)
+        arts.append((ln, hd))
+        if numbers:
+            ax.text(P[0], P[1], str(i), color=color, fontsize=8, ha="right", va="bottom")
+    return arts
+
+
+def _update_lines(arts, lines):
+    for (ln, hd), (P, Q) in zip(arts, np.asarray(lines)):
+        ln.set_data([P[0], Q[0]], [P[1], Q[1]])
+        hd.set_data([Q[0]], [Q[1]])
+
+
+def _img_axis(ax, title):
+    ax.set_title(title)
+    ax.set_xticks([])
+    ax.set_yticks([])
+    ax.grid(False)
+
+
+def pipeline_figure(I0, I1, L0, L1, t=0.5, **kw):
+    """The lecture's pipeline on one row: I_S with lines, W0, the morph, W1, I_D with lines."""
+    from matplotlib.figure import Figure
+
+    out, parts = fields.field_morph(I0, I1, L0, L1, t, return_parts=True, **kw)
+    fig = Figure(figsize=(12, 2.9), layout="constrained")
+    ax = fig.subplots(1, 5)
+    for a_, im, title in zip(ax, (I0, parts["W0"], out, parts["W1"], I1),
+                             ("source $I_S$ + lines", f"$W_0$: $I_S$ warped (t={t:g})",
+                              "cross-dissolve $I$", f"$W_1$: $I_D$ warped (t={t:g})",
+                              "target $I_D$ + lines")):
+        a_.imshow(np.clip(im, 0, 1))
+        _img_axis(a_, title)
+    draw_lines(ax[0], L0)
+    draw_lines(ax[4], L1, color="cyan")
+    draw_lines(ax[1], parts["lines"], color="orange", numbers=False)
+    draw_lines(ax[3], parts["lines"], color="orange", numbers=False)
+    return fig
+
+
+def field_morph_explorer(I0, I1, L0, L1, *, n_steps: int = 20):
+    """Beier–Neely morph with sliders for t, a, b, p, the line interpolation, and Play.
+
+    Returns the :class:`ui.Explorer` (display it); ``explorer.play`` is the Play control
+    driving t.
+    """
+    import ipywidgets as widgets
+
+    panel, ax = ui.figure_panel(1, 3, figsize=(10, 3.6))
+    ims = [a_.imshow(np.clip(I0, 0, 1)) for a_ in ax]
+    for a_, title in zip(ax, ("$W_0$ (source warped)", "morph $I(t)$", "$W_1$ (target warped)")):
+        _img_axis(a_, title)
+    arts = [draw_lines(ax[0], L0, "orange", numbers=False),
+            draw_lines(ax[2], L0, "orange", numbers=False)]
+    controls = {
+        "t": ui.slider("t", 0.0, 1.0, 0.05, 0.5),
+        "a": ui.slider("a", 0.05, 20.0, 0.05, 1.0),
+        "b": ui.slider("b", 0.0, 3.0, 0.1, 2.0),
+        "p": ui.slider("p", 0.0, 1.0, 0.05, 0.5),
+        "line_interp": ui.dropdown("lines", {"endpoints": "endpoints",
+                                             "midpoint/angle/length": "midpoint"}),
+    }
+
+    def update(t, a, b, p, line_interp):
+        t0 = time.perf_counter()
+        out, parts = fields.field_morph(I0, I1, L0, L1, t, line_interp, a=a, b=b, p=p,
+                                        return_parts=True)
+        ms = 1e3 * (time.perf_counter() - t0)
+        for im, arr in zip(ims, (parts["W0"], out, parts["W1"])):
+            im.set_data(np.clip(arr, 0, 1))
+        for art in arts:
+            _update_lines(art, parts["lines"])
+        lengths = np.linalg.norm(parts["lines"][:, 1] - parts["lines"][:, 0], axis=1)
+        return {"morph ms": round(ms, 1),
+                "mean |W0 − W1|": float(np.abs(parts["W0"] - parts["W1"]).mean()),
+                "eye-line length": float(lengths[0])}
+
+    play = widgets.Play(value=int(round(controls["t"].value * n_steps)), min=0, max=n_steps,
+                        step=1, interval=400, description="play t")
+
+    def _on_play(change):
+        controls["t"].value = change["new"] / n_steps
+
+    play.observe(_on_play, names="value")
+    ex = ui.Explorer(update, controls, panel, extra=[widgets.HBox([widgets.Label("Play t:"), play])])
+    ex.play = play
+    return ex
+
+
+def morph_animation(I0, I1, L0, L1, n_frames: int = 12, line_interp="midpoint", size=112):
+    """Kernel-free animation of the field morph over t (for static viewers)."""
+    from skimage.transform import resize
+    from matplotlib.figure import Figure
+
+    s = size / I0.shape[1]
+    A = resize(I0, (size, size), anti_aliasing=True)
+    B = resize(I1, (size, size), anti_aliasing=True)
+    fig = Figure(figsize=(2.6, 2.6), layout="constrained")
+    ax = fig.subplots()
+    im = ax.imshow(A)
+    _img_axis(ax, "t = 0")
+    ts = np.linspace(0, 1, n_frames)
+
+    def draw(i):
+        im.set_data(np.clip(fields.field_morph(A, B, L0 * s, L1 * s, ts[i], line_interp), 0, 1))
+        ax.set_title(f"t = {ts[i]:.2f}")
+
+    return ui.animation_html(fig, draw, n_frames, interval=120, dpi=72)
+
+
+def line_interpolation_figure(L0, L1, ts=(0.0, 0.25, 0.5, 0.75, 1.0)):
+    """In-between lines by endpoints vs by midpoint/orientation/length."""
+    from matplotlib.figure import Figure
+    import matplotlib
+
+    fig = Figure(figsize=(9, 3.6), layout="constrained")
+    ax = fig.subplots(1, 2, sharex=True, sharey=True)
+    cmap = matplotlib.colormaps["viridis"]
+    for a_, method in zip(ax, ("endpoints", "midpoint")):
+        for t in ts:
+            L = fields.interpolate_lines(L0, L1, t, method)
+            for P, Q in L:
+                a_.plot([P[0], Q[0]], [P[1], Q[1]], color=cmap(t), lw=2)
+            lens = np.linalg.norm(L[:, 1] - L[:, 0], axis=1)
+            a_.plot([], [], color=cmap(t), label=f"t={t:g}: length {lens[0]:.2f}")
+        a_.set_aspect("equal")
+        a_.legend(fontsize=7, loc="lower right")
+        a_.set_title({"endpoints": "interpolate endpoints",
+                      "midpoint": "midpoint + orientation + length"}[method])
+    return fig
+
+
+def forward_inverse_figure(img, angle=0.35, scale=1.6):
+    """The same zoom-and-turn warp done by forward and by inverse mapping."""
+    from matplotlib.figure import Figure
+
+    H, W = img.shape[:2]
+    c = np.array([W / 2, H / 2])
+    R = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
+    fwd = lambda X: c + scale * (X - c) @ R.T            # noqa: E731  source → destination
+    inv = lambda X: c + (X - c) @ R / scale              # noqa: E731  destination → source
+    out_f, hits = image.forward_map(img, fwd)
+    out_i = image.inverse_map(img, inv)
+    shown = np.where(np.isnan(out_f), 0.0, out_f)
+    if shown.ndim == 3:
+        shown[hits == 0] = [1.0, 0.0, 0.0]
+    fig = Figure(figsize=(10, 3.4), layout="constrained")
+    ax = fig.subplots(1, 3)
+    ax[0].imshow(img, cmap="gray")
+    _img_axis(ax[0], "source")
+    ax[1].imshow(np.clip(shown, 0, 1), cmap="gray")
+    _img_axis(ax[1], f"forward mapping: {100 * (hits == 0).mean():.0f}% holes (red)")
+    ax[2].imshow(np.clip(out_i, 0, 1), cmap="gray")
+    _img_axis(ax[2], "inverse mapping: no holes")
+    return fig, {"holes": float((hits == 0).mean()), "overlaps": float((hits > 1).mean())}
+
+
+def mesh_pair(I0, nx=5, ny=5):
+    """Control meshes for the face pair: a regular mesh on the astronaut, a moved one on the cat."""
+    M0 = image.regular_mesh(I0.shape, nx, ny)
+    M1 = M0.copy()
+    H, W = I0.shape[:2]
+    s = np.array([W, H]) / 256.0
+    # move the interior points from the astronaut's face towards the cat's (by eye)
+    M0[1:-1, 1:-1] = np.array([[[72, 70], [112, 66], [152, 70]],
+                              [[70, 110], [112, 116], [156, 110]],
+                              [[82, 160], [112, 170], [144, 160]]]) * s
+    M1[1:-1, 1:-1] = np.array([[[40, 60], [130, 50], [230, 70]],
+                              [[70, 140], [160, 150], [236, 150]],
+                              [[100, 210], [170, 226], [230, 214]]]) * s
+    return M0, M1
+
+
+def _draw_mesh(ax, M, color):
+    arts = []
+    for row in M:
+        arts.append(ax.plot(row[:, 0], row[:, 1], "-", color=color, lw=1)[0])
+    for col in np.swapaxes(M, 0, 1):
+        arts.append(ax.plot(col[:, 0], col[:, 1], "-", color=color, lw=1)[0])
+    arts.append(ax.plot(M[..., 0].ravel(), M[..., 1].ravel(), "o", color=color, ms=3)[0])
+    return arts
+
+
+def _update_mesh(arts, M):
+    ny, nx = M.shape[:2]
+    for i in range(ny):
+        arts[i].set_data(M[i, :, 0], M[i, :, 1])
+    for j in range(nx):
+        arts[ny + j].set_data(M[:, j, 0], M[:, j, 1])
+    arts[-1].set_data(M[..., 0].ravel(), M[..., 1].ravel())
+
+
+def mesh_morph_explorer(I0, I1, M0, M1):
+    """Mesh (grid) morphing with a t slider; the spline mesh M(t) is drawn on the warps."""
+    panel, ax = ui.figure_panel(1, 3, figsize=(10, 3.6))
+    ims = [a_.imshow(np.clip(I0, 0, 1)) for a_ in ax]
+    for a_, title in zip(ax, ("$I_S$ warped $M_S → M$", "morph", "$I_D$ warped $M_D → M$")):
+        _img_axis(a_, title)
+    meshes = [_draw_mesh(ax[0], M0, "yellow"), _draw_mesh(ax[2], M0, "cyan")]
+
+    def update(t):
+        t0 = time.perf_counter()
+        M = (1 - t) * M0 + t * M1
+        W0 = image.mesh_warp(I0, M0, M)
+        W1 = image.mesh_warp(I1, M1, M)
+        out = image.cross_dissolve(W0, W1, t)
+        ms = 1e3 * (time.perf_counter() - t0)
+        for im, arr in zip(ims, (W0, out, W1)):
+            im.set_data(np.clip(arr, 0, 1))
+        S = image.catmull_rom_surface(M, 4)
+        for m in meshes:
+            _update_mesh(m, M)
+        return {"morph ms": round(ms, 1), "spline samples": S.shape[0] * S.shape[1]}
+
+    return ui.Explorer(update, {"t": ui.slider("t", 0, 1, 0.05, 0.5)}, panel)
+
+
+# ---------------------------------------------------------------------------------------
+# 3D
+# ---------------------------------------------------------------------------------------
+
+
+def star_pair(subdivisions: int = 2):
+    """A cube and a spiky, non-convex (but star-shaped) solid."""
+    va, fa = star.cube_mesh(2.0)
+    vb, fb = star.radial_mesh(
+        lambda S: 0.85 + 0.9 * np.abs(S[:, 0] * S[:, 1] * S[:, 2]) ** 0.6 * 2.2, subdivisions)
+    return (va, fa), (vb, fb)
+
+
+def _polydata(V, F):
+    import pyvista as pv
+
+    return pv.PolyData(np.asarray(V, float), np.hstack([np.full((len(F), 1), 3), F]).ravel())
+
+
+def overlay_plotter(morph, window_size=(720, 360)):
+    """Both inputs on the unit sphere (A red, B blue) and the merged mesh (black edges)."""
+    import pyvista as pv
+
+    pl = pv.Plotter(off_screen=True, shape=(1, 2), window_size=list(window_size))
+    pl.subplot(0, 0)
+    merged = _polydata(morph.directions, morph.faces)
+    pl.add_mesh(merged, color="white", show_edges=True, edge_color="black", line_width=1)
+    ia = morph.index_a >= 0
+    ib = morph.index_b >= 0
+    pl.add_points(morph.directions[ia] * 1.01, color="red", point_size=10,
+                  render_points_as_spheres=True)
+    pl.add_points(morph.directions[ib] * 1.01, color="royalblue", point_size=6,
+                  render_points_as_spheres=True)
+    cross = morph.kind == "cross"
+    if cross.any():
+        pl.add_points(morph.directions[cross] * 1.01, color="gold", point_size=6,
+                      render_points_as_spheres=True)
+    pl.add_text("merged mesh on the unit sphere", font_size=9)
+    pl.subplot(0, 1)
+    pl.add_mesh(_polydata(morph.points_a, morph.faces), color="salmon", show_edges=True,
+                edge_color="black", line_width=1)
+    pl.add_text("merged mesh mapped back onto A", font_size=9)
+    pl.link_views()
+    pl.camera_position = "iso"
+    return pl
+
+
+def star_morph_explorer(morph, window_size=(480, 360)):
+    """The in-between polyhedron in PyVista, driven by t and the vertex path."""
+    panel = ui.PyVistaPanel(window_size=window_size)
+    mesh = _polydata(morph.points_a, morph.faces)
+    panel.plotter.add_mesh(mesh, color="lightsteelblue", show_edges=True, edge_color="gray",
+                           smooth_shading=False)
+    panel.plotter.camera_position = "iso"
+    panel.plotter.camera.zoom(0.9)
+    vol_a = star.mesh_volume(morph.points_a, morph.faces)
+    vol_b = star.mesh_volume(morph.points_b, morph.faces)
+    panel.plotter.reset_camera(bounds=np.r_[np.minimum(morph.points_a.min(0), morph.points_b.min(0)),
+                                            np.maximum(morph.points_a.max(0), morph.points_b.max(0))]
+                               [[0, 3, 1, 4, 2, 5]])
+
+    def update(t, path):
+        tangents = "radial" if path == "hermite (radial tangents)" else None
+        P = morph.at(t, "linear" if path == "linear" else "hermite", tangents)
+        mesh.points[:] = P
+        return {"V": morph.n_vertices, "F": len(morph.faces),
+                "V − E + F": morph.euler_characteristic(),
+                "volume": star.mesh_volume(P, morph.faces),
+                "volume A → B": f"{vol_a:.3g} → {vol_b:.3g}"}
+
+    controls = {"t": ui.slider("t", 0, 1, 0.05, 0.5),
+                "path": ui.dropdown("path", ["linear", "hermite (ease)", "hermite (radial tangents)"])}
+    return ui.Explorer(update, controls, panel)
+
+
+def volume_pair(n: int = 40):
+    """A soft sphere and a soft box (generated), with two corresponding feature segments."""
+    A = volume.solid_volume((n, n, n), "sphere", center=(n / 2, 0.35 * n, n / 2), radius=0.2 * n)
+    B = volume.solid_volume((n, n, n), "box", center=(n / 2, 0.62 * n, 0.55 * n), radius=0.17 * n)
+    Fa = np.array([[[0.5, 0.15, 0.5], [0.5, 0.55, 0.5]], [[0.3, 0.35, 0.5], [0.7, 0.35, 0.5]]]) * n
+    Fb = np.array([[[0.5, 0.45, 0.55], [0.5, 0.79, 0.55]], [[0.33, 0.62, 0.55], [0.67, 0.62, 0.6]]]) * n
+    return A, B, Fa, Fb
+
+
+def volume_explorer(A, B, Fa, Fb, kappa=4.0):
+    """Volume morph at t, rendered in the two orders of the notes, side by side."""
+    panel, ax = ui.figure_panel(1, 3, figsize=(10, 3.5))
+    blank = np.ones(A.shape[1:] + (3,))
+    ims = [a_.imshow(blank, vmin=0, vmax=1, origin="lower") for a_ in ax]
+    for a_, title in zip(ax, ("render S', T' → dissolve images", "blend voxels → render",
+                              "|difference|")):
+        _img_axis(a_, title)
+
+    def update(t, align):
+        t0 = time.perf_counter()
+        if align:
+            m = volume.volume_morph(A, B, Fa, Fb, t)
+        else:  # no space warp: identical features, plain voxel blend
+            m = volume.volume_morph(A, B, Fa, Fa, t)
+        i1, a1 = volume.render_then_dissolve(m, kappa=kappa)
+        i2, a2 = volume.blend_then_render(m, kappa=kappa)
+        for im, arr in zip(ims, (i1, i2, np.abs(i1 - i2) * 3)):
+            im.set_data(np.clip(np.swapaxes(arr, 0, 1), 0, 1))
+        see = lambda a: float(((a > 0.15) & (a < 0.85)).mean())  # noqa: E731
+        return {"ms": round(1e3 * (time.perf_counter() - t0), 1),
+                "see-through pixels (dissolve)": see(a1),
+                "see-through pixels (blend)": see(a2)}
+
+    controls = {"t": ui.slider("t", 0, 1, 0.05, 0.5, continuous=False),
+                "align": ui.toggle("feature space warp", True)}
+    return ui.Explorer(update, controls, panel)
+
+
+def star_strip(morph, ts=(0.0, 0.5, 1.0), path="linear", window_size=(840, 300)):
+    """The in-between polyhedra at several t, side by side (a still PyVista scene)."""
+    import pyvista as pv
+
+    pl = pv.Plotter(off_screen=True, shape=(1, len(ts)), window_size=list(window_size))
+    for i, t in enumerate(ts):
+        pl.subplot(0, i)
+        pl.add_mesh(_polydata(morph.at(t, path), morph.faces), color="lightsteelblue",
+                    show_edges=True, edge_color="gray")
+        pl.add_text(f"t = {t:g}", font_size=10)
+        pl.camera_position = "iso"
+    pl.link_views()
+    return pl
