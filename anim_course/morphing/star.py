@@ -584,5 +584,7 @@ def star_morph(verts_a, faces_a, verts_b, faces_b, center_a=None, center_b=None)
              "vertices_a": na, "vertices_b": nb, "faces_a": len(FA), "faces_b": len(FB),
              "centres_added": int(cf.size)}
     stats["euler"] = stats["V"] - stats["E"] + stats["F"]
+    for arr in (T, PA, PB, D):  # the correspondence is fixed: protect it from in-place edits
+        arr.setflags(write=False)
     return StarMorph(faces=T, points_a=PA, points_b=PB, directions=D, kind=kind.astype(str),
                      index_a=index_a, index_b=index_b, center_a=CA, center_b=CB, stats=stats)

@@ -176,18 +176,20 @@ def line_interpolation_figure(L0, L1, ts=(0.0, 0.25, 0.5, 0.75, 1.0)):
     from matplotlib.figure import Figure
     import matplotlib
 
-    fig = Figure(figsize=(9, 3.6), layout="constrained")
-    ax = fig.subplots(1, 2, sharex=True, sharey=True)
+    fig = Figure(figsize=(11, 4.2), layout="constrained")
+    ax = fig.subplots(1, 2)
     cmap = matplotlib.colormaps["viridis"]
     for a_, method in zip(ax, ("endpoints", "midpoint")):
         for t in ts:
             L = fields.interpolate_lines(L0, L1, t, method)
-            for P, Q in L:
-                a_.plot([P[0], Q[0]], [P[1], Q[1]], color=cmap(t), lw=2)
             lens = np.linalg.norm(L[:, 1] - L[:, 0], axis=1)
-            a_.plot([], [], color=cmap(t), label=f"t={t:g}: length {lens[0]:.2f}")
-        a_.set_aspect("equal")
-        a_.legend(fontsize=7, loc="lower right")
+            for k, (P, Q) in enumerate(L):
+                a_.plot([P[0], Q[0]], [P[1], Q[1]], color=cmap(0.9 * t), lw=2,
+                        label=f"t={t:g}: lengths " + ", ".join(f"{v:.2f}" for v in lens)
+                        if k == 0 else None)
+                a_.plot([Q[0]], [Q[1]], "o", color=cmap(0.9 * t), ms=4)
+        a_.set_aspect("equal", adjustable="datalim")
+        a_.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
         a_.set_title({"endpoints": "interpolate endpoints",
                       "midpoint": "midpoint + orientation + length"}[method])
     return fig
@@ -294,7 +296,8 @@ def star_pair(subdivisions: int = 2):
 def _polydata(V, F):
     import pyvista as pv
 
-    return pv.PolyData(np.asarray(V, float), np.hstack([np.full((len(F), 1), 3), F]).ravel())
+    # a copy: PyVista wraps float64 arrays without copying, and panels move the points
+    return pv.PolyData(np.array(V, dtype=float, copy=True), np.hstack([np.full((len(F), 1), 3), F]).ravel())
 
 
 def overlay_plotter(morph, window_size=(720, 360)):
