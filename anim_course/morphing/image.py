@@ -131,8 +131,8 @@ def resample(image, coords, *, order: int = 1, mode: str = "nearest", cval: floa
         return ndimage.map_coordinates(img, rc, order=order, mode=mode, cval=cval)
     out = np.empty(c.shape[:2] + (img.shape[2],))
     for k in range(img.shape[2]):  # loop over colour channels only
-        out[..., k] = ndimage.map_coordinates(img[..., k], rc, order=order, mode=mode,
-                                              cval=cval)
+        out[..., k] = ndimage.map_coordinates(np.ascontiguousarray(img[..., k]), rc,
+                                              order=order, mode=mode, cval=cval)
     return out
 
 

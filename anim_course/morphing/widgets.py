@@ -109,8 +109,8 @@ def field_morph_explorer(I0, I1, L0, L1, *, n_steps: int = 20):
     """
     import ipywidgets as widgets
 
-    panel, ax = ui.figure_panel(1, 3, figsize=(10, 3.6))
-    ims = [a_.imshow(np.clip(I0, 0, 1)) for a_ in ax]
+    panel, ax = ui.figure_panel(1, 3, figsize=(9.6, 3.4), dpi=80)
+    ims = [a_.imshow(np.clip(I0, 0, 1), interpolation="nearest") for a_ in ax]
     for a_, title in zip(ax, ("$W_0$ (source warped)", "morph $I(t)$", "$W_1$ (target warped)")):
         _img_axis(a_, title)
     arts = [draw_lines(ax[0], L0, "orange", numbers=False),
@@ -257,8 +257,8 @@ def _update_mesh(arts, M):
 
 def mesh_morph_explorer(I0, I1, M0, M1):
     """Mesh (grid) morphing with a t slider; the spline mesh M(t) is drawn on the warps."""
-    panel, ax = ui.figure_panel(1, 3, figsize=(10, 3.6))
-    ims = [a_.imshow(np.clip(I0, 0, 1)) for a_ in ax]
+    panel, ax = ui.figure_panel(1, 3, figsize=(9.6, 3.4), dpi=80)
+    ims = [a_.imshow(np.clip(I0, 0, 1), interpolation="nearest") for a_ in ax]
     for a_, title in zip(ax, ("$I_S$ warped $M_S → M$", "morph", "$I_D$ warped $M_D → M$")):
         _img_axis(a_, title)
     meshes = [_draw_mesh(ax[0], M0, "yellow"), _draw_mesh(ax[2], M0, "cyan")]
