@@ -14,8 +14,6 @@ Conventions: an image is an ``(H, W)`` or ``(H, W, C)`` array; a point is ``(x, 
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
-from scipy.interpolate import LinearNDInterpolator
 
 from anim_course._checks import as_array, check_int, check_unit_interval, describe
 
@@ -126,6 +124,8 @@ def resample(image, coords, *, order: int = 1, mode: str = "nearest", cval: floa
     if c.shape[-1] != 2:
         raise ValueError(f"`coords` must have shape (h, w, 2), got {c.shape}")
     order = check_int(order, "order", low=0, high=5)
+    from scipy import ndimage  # imported on first use: keeps `import anim_course.morphing` fast
+
     rc = np.stack([c[..., 1], c[..., 0]])  # map_coordinates wants (row, col)
     if img.ndim == 2:
         return ndimage.map_coordinates(img, rc, order=order, mode=mode, cval=cval)
@@ -305,6 +305,8 @@ def _check_meshes(image_shape, src, dst):
 
 def _mesh_inverse_map(shape, src, dst, samples):
     """For every destination pixel, its source point under the mesh warp dst → src."""
+    from scipy.interpolate import LinearNDInterpolator  # first use only (slow import)
+
     Ss = catmull_rom_surface(src, samples).reshape(-1, 2)
     Ds = catmull_rom_surface(dst, samples).reshape(-1, 2)
     X = pixel_grid(shape).reshape(-1, 2)

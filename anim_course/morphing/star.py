@@ -22,9 +22,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
-from scipy.spatial import cKDTree
 
 from anim_course._checks import as_array, as_points, check_choice, check_unit_interval
 
@@ -314,6 +311,10 @@ def _vertices_on_arcs(S, E, W):
 
 def _cluster(points, priority):
     """Merge points closer than _EPS_MERGE; representative = the lowest priority value."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+
     pairs = cKDTree(points).query_pairs(_EPS_MERGE, output_type="ndarray")
     n = len(points)
     g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
@@ -480,6 +481,9 @@ def star_morph(verts_a, faces_a, verts_b, faces_b, center_a=None, center_b=None)
     >>> bool(np.isclose(mesh_volume(*m.mesh(0.0)), 8.0))
     True
     """
+    from scipy.sparse import coo_matrix  # first use only (slow imports)
+    from scipy.sparse.csgraph import connected_components
+
     VA, FA, CA = check_star_shaped(verts_a, faces_a, center_a, "a")
     VB, FB, CB = check_star_shaped(verts_b, faces_b, center_b, "b")
     SA, SB = _unit(VA - CA), _unit(VB - CB)

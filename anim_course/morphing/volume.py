@@ -28,7 +28,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
 from anim_course._checks import as_array, check_positive, check_unit_interval
 from anim_course.morphing.fields import check_lines
@@ -137,6 +136,8 @@ def volume_map(shape, src_features, dst_features, *, a=1.0, b=2.0, p=0.5):
 
 
 def _resample3(vol, coords, order=1):
+    from scipy import ndimage  # first use only (slow import)
+
     c = np.moveaxis(coords, -1, 0)
     if vol.ndim == 3:
         return ndimage.map_coordinates(vol, c, order=order, mode="constant", cval=0.0)
