@@ -127,3 +127,21 @@ def test_volume_bad_input(vols):
         volume_morph(A, B, FA, FB, 1.2)
     with pytest.raises(ValueError, match="kind"):
         solid_volume(SHAPE, "cone")
+
+
+def test_colour_volumes_blend_density_and_colour():
+    rho_a = solid_volume(SHAPE, "sphere", center=(8, 12, 12), radius=4)
+    rho_b = solid_volume(SHAPE, "box", center=(16, 12, 12), radius=4)
+    A = np.concatenate([rho_a[..., None], rho_a[..., None] * [1.0, 0.0, 0.0]], axis=-1)
+    B = np.concatenate([rho_b[..., None], rho_b[..., None] * [0.0, 0.0, 1.0]], axis=-1)
+    F = np.array([[[12, 2, 12], [12, 22, 12]]], float)
+    img_a, _ = blend_then_render(volume_morph(A, B, F, F, 0.0), light=(-1, 0, 0), kappa=6.0)
+    assert img_a[12, 12, 0] > 0.8 and img_a[12, 12, 2] < 0.1        # red sphere in front
+    img, _ = blend_then_render(volume_morph(A, B, F, F, 0.5), light=(-1, 0, 0), kappa=6.0)
+    # the blended sphere (nearer the viewer) still hides most of the box behind it ...
+    assert img[12, 12, 0] > img[12, 12, 2]
+    dis, _ = render_then_dissolve(volume_morph(A, B, F, F, 0.5), light=(-1, 0, 0), kappa=6.0)
+    # ... while the dissolved images show both objects at half strength
+    np.testing.assert_allclose(dis[12, 12, 0], dis[12, 12, 2], atol=0.1)
+    with pytest.raises(ValueError, match="4 channels"):
+        blend_then_render(volume_morph(A[..., :2], B[..., :2], F, F, 0.5))

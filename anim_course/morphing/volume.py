@@ -326,18 +326,28 @@ def render_volume(density, color=None, *, light=(-1.0, -1.0, 1.0), kappa=1.5,
 def render_then_dissolve(morph: VolumeMorph, **render_kw):
     """Order 1: render S' and T' separately and cross-dissolve the images (wrong lighting).
 
-    Returns ``(image, alpha)`` like :func:`render_volume`.
+    A volume with 4 channels is ``[ρ, ρr, ρg, ρb]`` (density and density-weighted
+    colour); with one channel it is a white density. Returns ``(image, alpha)`` like
+    :func:`render_volume`.
     """
-    ia, aa = render_volume(_density(morph.warped_a), **render_kw)
-    ib, ab = render_volume(_density(morph.warped_b), **render_kw)
+    ia, aa = render_volume(*_channels(morph.warped_a), **render_kw)
+    ib, ab = render_volume(*_channels(morph.warped_b), **render_kw)
     t = morph.t
     return (1 - t) * ia + t * ib, (1 - t) * aa + t * ab
 
 
 def blend_then_render(morph: VolumeMorph, **render_kw):
-    """Order 2: blend the voxels of S' and T', then render the blend (correct)."""
-    return render_volume(_density(morph.blended), **render_kw)
+    """Order 2: blend the voxels (density and colour) of S' and T', then render (correct)."""
+    return render_volume(*_channels(morph.blended), **render_kw)
 
 
-def _density(v):
-    return v if v.ndim == 3 else v[..., 0]
+def _channels(v):
+    """(density, colour or None) of a volume: 1 channel, or [ρ, ρr, ρg, ρb]."""
+    if v.ndim == 3:
+        return v, None
+    if v.shape[-1] != 4:
+        raise ValueError("a multi-channel volume must have 4 channels [ρ, ρr, ρg, ρb], "
+                         f"got {v.shape[-1]}")
+    rho = v[..., 0]
+    col = v[..., 1:4] / np.maximum(rho, 1e-9)[..., None]
+    return rho, np.clip(col, 0.0, 1.0)

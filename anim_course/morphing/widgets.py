@@ -356,19 +356,28 @@ def star_morph_explorer(morph, window_size=(480, 360)):
     return ui.Explorer(update, controls, panel)
 
 
-def volume_pair(n: int = 40):
-    """A soft sphere and a soft box (generated), with two corresponding feature segments."""
-    A = volume.solid_volume((n, n, n), "sphere", center=(n / 2, 0.35 * n, n / 2), radius=0.2 * n)
-    B = volume.solid_volume((n, n, n), "box", center=(n / 2, 0.62 * n, 0.55 * n), radius=0.17 * n)
-    Fa = np.array([[[0.5, 0.15, 0.5], [0.5, 0.55, 0.5]], [[0.3, 0.35, 0.5], [0.7, 0.35, 0.5]]]) * n
-    Fb = np.array([[[0.5, 0.45, 0.55], [0.5, 0.79, 0.55]], [[0.33, 0.62, 0.55], [0.67, 0.62, 0.6]]]) * n
+def volume_pair(n: int = 40, colour: bool = True):
+    """A soft red sphere and a soft blue box (generated), with two feature segment pairs.
+
+    The sphere sits nearer the viewer (small index along axis 0) than the box. With
+    ``colour`` the volumes have 4 channels ``[ρ, ρr, ρg, ρb]``.
+    """
+    A = volume.solid_volume((n, n, n), "sphere", center=(0.42 * n, 0.38 * n, n / 2),
+                            radius=0.2 * n)
+    B = volume.solid_volume((n, n, n), "box", center=(0.58 * n, 0.62 * n, 0.55 * n),
+                            radius=0.17 * n)
+    if colour:
+        A = np.concatenate([A[..., None], A[..., None] * [0.9, 0.3, 0.2]], axis=-1)
+        B = np.concatenate([B[..., None], B[..., None] * [0.2, 0.45, 0.95]], axis=-1)
+    Fa = np.array([[[0.42, 0.18, 0.5], [0.42, 0.58, 0.5]], [[0.42, 0.38, 0.3], [0.42, 0.38, 0.7]]]) * n
+    Fb = np.array([[[0.58, 0.45, 0.55], [0.58, 0.79, 0.55]], [[0.58, 0.62, 0.38], [0.58, 0.62, 0.72]]]) * n
     return A, B, Fa, Fb
 
 
 def volume_explorer(A, B, Fa, Fb, kappa=4.0):
     """Volume morph at t, rendered in the two orders of the notes, side by side."""
     panel, ax = ui.figure_panel(1, 3, figsize=(10, 3.5))
-    blank = np.ones(A.shape[1:] + (3,))
+    blank = np.ones(A.shape[1:3] + (3,))
     ims = [a_.imshow(blank, vmin=0, vmax=1, origin="lower") for a_ in ax]
     for a_, title in zip(ax, ("render S', T' → dissolve images", "blend voxels → render",
                               "|difference|")):
