@@ -261,3 +261,26 @@ def test_mesh_bad_input(images):
         mesh_warp(a, moved, moved)
     with pytest.raises(ValueError, match="same shape"):
         mesh_morph(a, b[:, :30], M, M, 0.5)
+
+
+def test_numerical_trouble_is_reported():
+    # extreme weights (tiny a, huge b) neither overflow near a line nor underflow far away
+    L = np.array([[[0.0, 0.0], [1.0, 0.0]], [[0.0, 30.0], [1.0, 30.0]]])
+    S = L + [[[1.0, 0.0]], [[-1.0, 0.0]]]
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        M = field_map((40, 400), S, L, a=1e-3, b=60.0, p=0.0)
+    assert np.isfinite(M).all()
+    # with such a b the nearer line alone decides: shift +1 near line 0, -1 near line 1
+    np.testing.assert_allclose(M[3, 1] - [1, 3], [1.0, 0.0], atol=1e-3)
+    np.testing.assert_allclose(M[27, 1] - [1, 27], [-1.0, 0.0], atol=1e-3)
+    np.testing.assert_allclose(M[15, 399] - [399, 15], [0.0, 0.0], atol=1e-3)  # halfway
+    img = np.random.default_rng(0).random((65, 65))
+    M0 = regular_mesh(img.shape, 5, 5)
+    M1 = M0.copy()
+    M1[2, 2] = [60.0, 60.0]          # dragged past its neighbours: the mesh folds
+    with pytest.warns(RuntimeWarning, match="folds"):
+        out = mesh_warp(img, M0, M1)
+    assert np.isfinite(out).all()

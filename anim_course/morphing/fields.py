@@ -154,6 +154,11 @@ def _field_maps(shape, dst, srcs, a, b, p, dtype=np.float32):
         deltas.append(tuple(arr.astype(dtype) for arr in (Ps - P, ds - d, ns - n)))
     outs = [pixel_grid((H, W)) for _ in srcs]
     rows = max(1, (1 << 18) // max(1, W * n_lines))
+    # bounds of the base length^p / (a + dist) over the image: can base^b leave float range?
+    corners = np.array([[0, 0], [W - 1, 0], [0, H - 1], [W - 1, H - 1]], float)
+    dmax = np.linalg.norm(corners[:, None] - P[None], axis=2).max(0)   # dist <= |X - P|
+    hi, lo = (L**p).max() / a, (L**p / (a + dmax)).min()
+    rescale = b * max(abs(np.log(hi)), abs(np.log(lo))) > 40.0
     for r0 in range(0, H, rows):  # blocks of rows (memory); vectorised inside
         y = np.arange(r0, min(H, r0 + rows), dtype=float)
         uy = (y[:, None] * (d[:, 1] / L2) - np.einsum("ij,ij->i", P, d) / L2).astype(dtype)
@@ -171,6 +176,10 @@ def _field_maps(shape, dst, srcs, a, b, p, dtype=np.float32):
         # weight = (length^p / (a + dist))^b
         e += dtype(a)
         w = np.divide(Lp, e, out=e)
+        if rescale:
+            # scale by each pixel's largest base before the power (the weights are
+            # normalised anyway): no overflow near a line, no all-zero sum far away
+            w /= w.max(axis=1, keepdims=True)
         if b == 0:
             w.fill(1)
         elif b == 2:

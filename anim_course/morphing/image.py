@@ -13,6 +13,8 @@ Conventions: an image is an ``(H, W)`` or ``(H, W, C)`` array; a point is ``(x, 
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from anim_course._checks import as_array, check_int, check_unit_interval, describe
@@ -308,7 +310,15 @@ def _mesh_inverse_map(shape, src, dst, samples):
     from scipy.interpolate import LinearNDInterpolator  # first use only (slow import)
 
     Ss = catmull_rom_surface(src, samples).reshape(-1, 2)
-    Ds = catmull_rom_surface(dst, samples).reshape(-1, 2)
+    Dg = catmull_rom_surface(dst, samples)
+    # a destination surface that folds over itself has no inverse: say so
+    e1, e2 = Dg[:-1, 1:] - Dg[:-1, :-1], Dg[1:, :-1] - Dg[:-1, :-1]
+    cross = e1[..., 0] * e2[..., 1] - e1[..., 1] * e2[..., 0]
+    if np.any(cross <= 0):
+        warnings.warn(f"mesh warp: the destination mesh folds over itself in "
+                      f"{int((cross <= 0).sum())} spline cell(s); the warp is not one-to-one "
+                      "there (move the control points less)", RuntimeWarning, stacklevel=3)
+    Ds = Dg.reshape(-1, 2)
     X = pixel_grid(shape).reshape(-1, 2)
     # piecewise-linear inverse of the spline sampling: destination samples → source samples
     interp = LinearNDInterpolator(Ds, Ss, fill_value=np.nan)

@@ -106,7 +106,8 @@ def _volume_maps(shape, dst, srcs, a, b, p):
         r = XP - u[..., None] * d[None]                     # perpendicular offset
         e = (u - np.clip(u, 0.0, 1.0)) * L
         dist = np.sqrt(e * e + np.einsum("nij,nij->ni", r, r))
-        w = (L**p / (a + dist)) ** b                        # w = (length^p / (a + dist))^b
+        w = L**p / (a + dist)                               # w = (length^p / (a + dist))^b
+        w = (w / w.max(axis=1, keepdims=True)) ** b         # (scaled first: no over/underflow)
         w /= w.sum(axis=1, keepdims=True)
         for out, (dP, dd, RmI) in zip(outs, terms):
             # X' - X = sum_i w_i [(P'_i - P_i) + u_i (d'_i - d_i) + (R_i - I) r_i]
