@@ -179,3 +179,32 @@ def test_check_star_shaped_orients_outward():
     V, F = cube_mesh()
     V2, F2, C = check_star_shaped(V, F[:, ::-1])
     assert mesh_volume(V2, F2) > 0 and np.allclose(C, 0)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_merge_is_exact_for_random_poses(seed):
+    """Random rotations, offsets and centres: always a closed manifold reproducing both."""
+    rng = np.random.default_rng(seed)
+    VA, FA = radial_mesh(lambda S: 1 + 0.4 * S[:, 0] ** 2 - 0.2 * S[:, 1], 1)
+    VB, FB = radial_mesh(spiky, 2)
+    VA = Rotation.random(random_state=seed).apply(VA) + rng.normal(0, 0.5, 3)
+    VB = Rotation.random(random_state=seed + 100).apply(VB) * rng.uniform(0.5, 2.0)
+    m = star_morph(VA, FA, VB, FB)
+    assert m.euler_characteristic() == 2
+    for t, (V, F) in ((0.0, (VA, FA)), (1.0, (VB, FB))):
+        P, T = m.mesh(t)
+        assert np.isclose(mesh_area(P, T), mesh_area(V, F), rtol=1e-11)
+        assert np.isclose(mesh_volume(P, T), mesh_volume(V, F), rtol=1e-11)
+    assert _distance_to_surface(m.points_b, VB, FB).max() < 1e-9
+
+
+def test_cube_and_cube_turned_a_quarter_turn():
+    """Same vertices, other face diagonals: the diagonals cross at every face centre."""
+    V, F = cube_mesh()
+    Vr = Rotation.from_euler("z", 90, degrees=True).apply(V)
+    m = star_morph(V, F, Vr, F)
+    # 8 shared vertices, one crossing per face whose diagonals differ
+    assert (m.kind == "ab").sum() == 8
+    assert m.stats["crossings"] == (m.kind == "cross").sum() > 0
+    assert m.euler_characteristic() == 2
+    np.testing.assert_allclose(mesh_area(*m.mesh(0.5)), 24.0)   # the cube all along
