@@ -86,6 +86,15 @@ def interpolate_lines(lines0, lines1, t, method: str = "endpoints") -> np.ndarra
     -------
     ndarray, shape (n, 2, 2)
 
+    Raises
+    ------
+    ValueError
+        Different numbers of lines, zero-length lines, an unknown ``method``.
+
+    References
+    ----------
+    Beier, T., Neely, S. "Feature-based image metamorphosis." SIGGRAPH 1992, 35–42.
+
     Examples
     --------
     >>> a = [[[-1, 0], [1, 0]]]; b = [[[0, -1], [0, 1]]]      # a quarter turn

@@ -144,6 +144,10 @@ def inverse_map(image, inverse, *, order: int = 1, mode: str = "nearest"):
     ``inverse`` is a function taking ``(N, 2)`` destination points to ``(N, 2)`` source
     points. Every destination pixel gets exactly one value: no holes, no overlaps.
 
+    References
+    ----------
+    Wolberg, G. Digital Image Warping, IEEE Computer Society Press, 1990, ch. 3.
+
     Examples
     --------
     >>> img = np.eye(3)
@@ -177,6 +181,11 @@ def forward_map(image, forward, *, fill: float = np.nan):
         The warped image.
     hits : ndarray of int, shape (H, W)
         How many source pixels landed on each destination pixel (0 = hole, ≥ 2 = overlap).
+
+    References
+    ----------
+    Wolberg, G. Digital Image Warping, IEEE Computer Society Press, 1990, ch. 3
+    (spatial transformations: forward and inverse mapping).
 
     Examples
     --------
