@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 from skimage import data
-from skimage.transform import EuclideanTransform, SimilarityTransform, warp
+from skimage.transform import EuclideanTransform, warp
 
 from anim_course.morphing import (
     catmull_rom_surface,

@@ -24,7 +24,6 @@ import numpy as np
 from anim_course._checks import (
     as_array,
     check_choice,
-    check_int,
     check_positive,
     check_unit_interval,
 )

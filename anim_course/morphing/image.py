@@ -17,7 +17,7 @@ import warnings
 
 import numpy as np
 
-from anim_course._checks import as_array, check_int, check_unit_interval, describe
+from anim_course._checks import as_array, check_int, check_unit_interval
 
 __all__ = [
     "cross_dissolve",
