@@ -1,0 +1,160 @@
+"""Generated test geometry: triangle meshes (torus, torus knot, blob) and a 2D cup outline.
+
+All meshes are ``(V, F)``: vertices (nv, 3) float and faces (nf, 3) int, with no
+degenerate triangles. Nothing is read from disk or the network.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._checks import check_int, check_positive, check_scalar
+
+__all__ = ["torus", "torus_knot", "blob", "cup_outline", "rotation", "grid_faces"]
+
+
+def rotation(axis, angle: float) -> np.ndarray:
+    """Rotation matrix about a unit ``axis`` by ``angle`` (Rodrigues' formula).
+
+    Examples
+    --------
+    >>> np.round(rotation([0, 0, 1], np.pi / 2) @ [1, 0, 0], 12) + 0.0
+    array([0., 1., 0.])
+    """
+    a = np.asarray(axis, float)
+    nrm = np.linalg.norm(a)
+    if a.shape != (3,) or nrm == 0:
+        raise ValueError(f"`axis` must be a non-zero 3-vector, got {axis!r}")
+    a = a / nrm
+    angle = check_scalar(angle, "angle")
+    K = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
+
+
+def grid_faces(nu: int, nv: int, wrap_u: bool = True, wrap_v: bool = True) -> np.ndarray:
+    """Two triangles per cell of a (nu, nv) vertex grid (periodic in u and/or v).
+
+    Examples
+    --------
+    >>> grid_faces(3, 4).shape
+    (24, 3)
+    """
+    cu = nu if wrap_u else nu - 1
+    cv = nv if wrap_v else nv - 1
+    i, j = np.meshgrid(np.arange(cu), np.arange(cv), indexing="ij")
+    i, j = i.ravel(), j.ravel()
+    a = i * nv + j
+    b = ((i + 1) % nu) * nv + j
+    c = ((i + 1) % nu) * nv + (j + 1) % nv
+    d = i * nv + (j + 1) % nv
+    return np.vstack([np.column_stack([a, b, c]), np.column_stack([a, c, d])]).astype(np.int64)
+
+
+def torus(R: float = 1.0, r: float = 0.3, nu: int = 32, nv: int = 16):
+    """A torus with ``2 nu nv`` triangles (ring radius R, tube radius r).
+
+    Examples
+    --------
+    >>> V, F = torus(nu=8, nv=4)
+    >>> V.shape, F.shape
+    ((32, 3), (64, 3))
+    """
+    R = check_positive(R, "R")
+    r = check_positive(r, "r")
+    nu = check_int(nu, "nu", low=3)
+    nv = check_int(nv, "nv", low=3)
+    u = 2 * np.pi * np.arange(nu) / nu
+    v = 2 * np.pi * np.arange(nv) / nv
+    U, W = np.meshgrid(u, v, indexing="ij")
+    V = np.stack([(R + r * np.cos(W)) * np.cos(U), (R + r * np.cos(W)) * np.sin(U),
+                  r * np.sin(W)], axis=-1).reshape(-1, 3)
+    return V, grid_faces(nu, nv)
+
+
+def torus_knot(p: int = 2, q: int = 3, R: float = 1.0, a: float = 0.4, r: float = 0.15,
+               nu: int = 128, nv: int = 12):
+    """A (p, q) torus knot tube (the trefoil for p=2, q=3) with ``2 nu nv`` triangles.
+
+    The centre curve is ``((R + a cos qt) cos pt, (R + a cos qt) sin pt, a sin qt)``;
+    the tube's frames are transported along it (no twist).
+
+    Examples
+    --------
+    >>> V, F = torus_knot(nu=32, nv=6)
+    >>> F.shape
+    (384, 3)
+    """
+    p = check_int(p, "p", low=1)
+    q = check_int(q, "q", low=1)
+    nu = check_int(nu, "nu", low=8)
+    nv = check_int(nv, "nv", low=3)
+    t = 2 * np.pi * np.arange(nu) / nu
+    C = np.stack([(R + a * np.cos(q * t)) * np.cos(p * t), (R + a * np.cos(q * t)) * np.sin(p * t),
+                  a * np.sin(q * t)], axis=-1)
+    T = np.roll(C, -1, 0) - np.roll(C, 1, 0)
+    T /= np.linalg.norm(T, axis=1, keepdims=True)
+    # frame: normal = normalised projection of the curve's outward radial direction
+    radial = np.column_stack([np.cos(p * t), np.sin(p * t), np.zeros(nu)])
+    N = radial - np.sum(radial * T, 1, keepdims=True) * T
+    N /= np.linalg.norm(N, axis=1, keepdims=True)
+    B = np.cross(T, N)
+    w = 2 * np.pi * np.arange(nv) / nv
+    V = (C[:, None] + r * (np.cos(w)[None, :, None] * N[:, None] + np.sin(w)[None, :, None] * B[:, None]))
+    return V.reshape(-1, 3), grid_faces(nu, nv)
+
+
+def blob(n: int = 40, amplitude: float = 0.25, seed: int = 0, rng=None):
+    """A lumpy closed surface: a UV sphere displaced by smooth random harmonics.
+
+    ``n`` sets the resolution (about ``2 n^2`` triangles). Same seed, same blob.
+
+    Examples
+    --------
+    >>> V, F = blob(n=8)
+    >>> V.shape[1], F.shape[1]
+    (3, 3)
+    """
+    n = check_int(n, "n", low=4)
+    amplitude = check_scalar(amplitude, "amplitude", low=0.0, high=0.9)
+    rng = np.random.default_rng(seed) if rng is None else rng
+    nu, nv = 2 * n, n
+    u = 2 * np.pi * np.arange(nu) / nu
+    v = np.pi * (np.arange(1, nv) / nv)  # open at the poles; poles added below
+    U, W = np.meshgrid(u, v, indexing="ij")
+    dirs = np.stack([np.sin(W) * np.cos(U), np.sin(W) * np.sin(U), np.cos(W)], -1).reshape(-1, 3)
+    dirs = np.vstack([dirs, [[0, 0, 1.0], [0, 0, -1.0]]])
+    K = rng.normal(size=(6, 3)) * 1.5
+    ph = rng.uniform(0, 2 * np.pi, 6)
+    disp = np.sin(dirs @ K.T + ph).mean(axis=1)
+    V = dirs * (1.0 + amplitude * disp)[:, None]
+    m = nv - 1
+    F = grid_faces(nu, m, wrap_u=True, wrap_v=False)
+    top, bot = nu * m, nu * m + 1
+    i = np.arange(nu)
+    cap_t = np.column_stack([np.full(nu, top), ((i + 1) % nu) * m, i * m])
+    cap_b = np.column_stack([np.full(nu, bot), i * m + m - 1, ((i + 1) % nu) * m + m - 1])
+    F = np.vstack([F, cap_t, cap_b]).astype(np.int64)
+    # orient faces outward (the grid's winding depends on the parametrisation)
+    Tr = V[F]
+    nrm = np.cross(Tr[:, 1] - Tr[:, 0], Tr[:, 2] - Tr[:, 0])
+    flip = np.sum(nrm * Tr.mean(1), 1) < 0
+    F[flip] = F[flip][:, ::-1]
+    return V, F
+
+
+def cup_outline(n: int = 60) -> np.ndarray:
+    """A 2D cup-like outline (body and handle) as points, for the 8-DOP figure.
+
+    Examples
+    --------
+    >>> cup_outline(20).shape
+    (80, 2)
+    """
+    n = check_int(n, "n", low=8)
+    s = np.linspace(0, 1, n)
+    left = np.column_stack([-1.0 + 0.15 * s, 1.6 - 1.6 * s])  # slightly tapered sides
+    bottom = np.column_stack([-0.85 + 1.7 * s, np.zeros(n)])
+    right = np.column_stack([0.85 + 0.15 * s, 1.6 * s])
+    a = np.linspace(-np.pi / 2, np.pi / 2, n)
+    handle = np.column_stack([1.0 + 0.55 * np.cos(a), 0.8 + 0.45 * np.sin(a)])
+    return np.vstack([left, bottom, right, handle])
