@@ -95,7 +95,7 @@ def _sat(A, B, tol):
     return ~np.any(valid & (gap > thr), axis=1)
 
 
-def tri_tri_overlap(T1, T2, *, tol: float = 0.0, early_reject: bool = True) -> np.ndarray:
+def tri_tri_overlap(T1, T2, *, tol: float = 1e-12, early_reject: bool = True) -> np.ndarray:
     """Do triangles ``T1[k]`` and ``T2[k]`` intersect? Batched SAT with 17 axes.
 
     Parameters
@@ -104,7 +104,10 @@ def tri_tri_overlap(T1, T2, *, tol: float = 0.0, early_reject: bool = True) -> n
         Triangles (vertex rows). One triangle broadcasts against many.
     tol : float, optional
         Relative tolerance: a gap smaller than ``tol`` times the triangles' size does
-        not separate (0 = exact closed triangles: touching counts as intersecting).
+        not separate. The default 1e-12 absorbs round-off, so that coplanar triangles
+        whose vertices are off the common plane by ~1e-16 are still tested in the plane
+        (robustness to floating-point error, 对浮点精度误差不敏感); 0 means exact closed
+        triangles. Touching counts as intersecting.
     early_reject : bool, optional
         Test the two face normals on every pair first and the remaining 15 axes only on
         the pairs that survive (same answers, less work).
