@@ -110,3 +110,16 @@ def test_bad_input():
         H.mesh_intersect(a, a, (2 * np.eye(3), np.zeros(3)))
     with pytest.raises(ValueError, match="leaf_size"):
         H.build_bvh(V, F, leaf_size=0)
+
+
+def test_exactly_touching_triangles_are_not_culled():
+    # at this pose some triangles of the two meshes touch within round-off: the volume
+    # tests are widened to match the triangle test's tolerance
+    from anim_course.collision.experiments import motion_pose
+
+    A, B = torus(nu=20, nv=8), blob(n=10)
+    pose = motion_pose(0, 5)
+    ref = H.all_pairs_intersect(*A, *B, pose)
+    for kind in H.BVH_KINDS:
+        res = H.mesh_intersect(H.build_bvh(*A, kind=kind), H.build_bvh(*B, kind=kind), pose)
+        assert np.array_equal(res.pairs, ref), kind

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._checks import as_array, check_choice, check_int
+from .._checks import as_array, check_choice, check_int, check_scalar
 from .kdops import kdop_axes
 from .sat import _obb_margins
 from .triangles import as_triangles, tri_tri_overlap
@@ -305,17 +305,21 @@ def _node_bvs(bvh: BVH, R: np.ndarray, t: np.ndarray, V_moved=None) -> dict:
     return {"normals": N, "d_min": -hi, "d_max": -lo}
 
 
-def _bv_overlap(kind, A, B, ia, ib):
+def _bv_overlap(kind, A, B, ia, ib, pad=0.0):
+    """Batched overlap of node volumes A[ia] and B[ib]; ``pad`` widens every test a
+    little so that triangles the triangle test counts as touching (gap below its
+    round-off tolerance) are never culled by their volumes."""
     if kind == "sphere":
         d2 = np.sum((A["center"][ia] - B["center"][ib]) ** 2, axis=1)
-        return d2 <= (A["radius"][ia] + B["radius"][ib]) ** 2  # no square root
+        return d2 <= (A["radius"][ia] + B["radius"][ib] + pad) ** 2  # no square root
     if kind == "aabb":
-        return np.all((A["lo"][ia] <= B["hi"][ib]) & (B["lo"][ib] <= A["hi"][ia]), axis=1)
+        return np.all((A["lo"][ia] <= B["hi"][ib] + pad) & (B["lo"][ib] <= A["hi"][ia] + pad), axis=1)
     if kind == "obb":
-        m = _obb_margins(A["center"][ia], A["axes"][ia], A["half"][ia],
+        m = _obb_margins(A["center"][ia], A["axes"][ia], A["half"][ia] + pad,
                          B["center"][ib], B["axes"][ib], B["half"][ib], 1e-9)
         return ~np.any(m > 0, axis=1)
-    return np.all((A["d_min"][ia] <= B["d_max"][ib]) & (B["d_min"][ib] <= A["d_max"][ia]), axis=1)
+    return np.all((A["d_min"][ia] <= B["d_max"][ib] + pad)
+                  & (B["d_min"][ib] <= A["d_max"][ia] + pad), axis=1)
 
 
 @dataclass
@@ -349,7 +353,8 @@ def _relative_pose(pose_a, pose_b):
     return Ra.T @ Rb, Ra.T @ (tb - ta)
 
 
-def mesh_intersect(bvh_a: BVH, bvh_b: BVH, pose_b=None, pose_a=None) -> CollisionResult:
+def mesh_intersect(bvh_a: BVH, bvh_b: BVH, pose_b=None, pose_a=None, *,
+                   tol: float = 1e-12) -> CollisionResult:
     """All intersecting triangle pairs of two meshes, by descending both BVHs.
 
     Parameters
@@ -361,6 +366,11 @@ def mesh_intersect(bvh_a: BVH, bvh_b: BVH, pose_b=None, pose_a=None) -> Collisio
         omitted).
     pose_a : tuple (R, t), optional
         Same for mesh A. The test runs in A's frame, so only B's volumes move.
+    tol : float, optional
+        Relative round-off tolerance of the triangle test (see
+        :func:`~anim_course.collision.triangles.tri_tri_overlap`); the volume tests are
+        widened by ``tol`` times the meshes' size to match, so that the result equals
+        all-pairs testing with the same ``tol`` even for exactly touching triangles.
 
     Returns
     -------
@@ -393,6 +403,9 @@ def mesh_intersect(bvh_a: BVH, bvh_b: BVH, pose_b=None, pose_a=None) -> Collisio
     BA = bvh_a.bv
     BB = _node_bvs(bvh_b, R, t, VB)
     refit_ms = 1e3 * (time.perf_counter() - t0)
+    tol = check_scalar(tol, "tol", low=0.0)
+    scale = max(float(np.ptp(bvh_a.V, axis=0).max()), float(np.ptp(VB, axis=0).max()))
+    pad = 4.0 * tol * scale
     ia = np.array([0])
     ib = np.array([0])
     leaf_a, leaf_b = [], []
@@ -403,7 +416,7 @@ def mesh_intersect(bvh_a: BVH, bvh_b: BVH, pose_b=None, pose_a=None) -> Collisio
     while len(ia):  # one traversal front per iteration
         steps += 1
         bv_tests += len(ia)
-        ok = _bv_overlap(kind, BA, BB, ia, ib)
+        ok = _bv_overlap(kind, BA, BB, ia, ib, pad)
         ia, ib = ia[ok], ib[ok]
         isleaf_a, isleaf_b = la[ia] < 0, lb[ib] < 0
         both = isleaf_a & isleaf_b
@@ -429,7 +442,7 @@ def mesh_intersect(bvh_a: BVH, bvh_b: BVH, pose_b=None, pose_a=None) -> Collisio
     fb = bvh_b.order[bvh_b.start[leaf_b][seg] + j]
     TA = bvh_a.V[bvh_a.F[fa]]
     TB = VB[bvh_b.F[fb]]
-    hit = tri_tri_overlap(TA, TB) if len(fa) else np.zeros(0, bool)
+    hit = tri_tri_overlap(TA, TB, tol=tol) if len(fa) else np.zeros(0, bool)
     pairs = np.column_stack([fa[hit], fb[hit]]).astype(np.int64)
     if len(pairs):
         pairs = pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
@@ -437,7 +450,8 @@ def mesh_intersect(bvh_a: BVH, bvh_b: BVH, pose_b=None, pose_a=None) -> Collisio
                            1e3 * (time.perf_counter() - t0), refit_ms, steps)
 
 
-def all_pairs_intersect(VA, FA, VB, FB, pose_b=None, pose_a=None, *, chunk: int = 200000) -> np.ndarray:
+def all_pairs_intersect(VA, FA, VB, FB, pose_b=None, pose_a=None, *, chunk: int = 200000,
+                        tol: float = 1e-12) -> np.ndarray:
     """Brute force: every triangle of A against every triangle of B (the reference).
 
     Returns
@@ -463,7 +477,7 @@ def all_pairs_intersect(VA, FA, VB, FB, pose_b=None, pose_a=None, *, chunk: int 
     for s in range(0, n, chunk):  # chunks bound the memory of the batched test
         k = np.arange(s, min(n, s + chunk))
         i, j = k // len(FB), k % len(FB)
-        hit = tri_tri_overlap(TA[i], TB[j])
+        hit = tri_tri_overlap(TA[i], TB[j], tol=tol)
         out.append(np.column_stack([i[hit], j[hit]]))
     pairs = np.vstack(out).astype(np.int64) if out else np.zeros((0, 2), np.int64)
     return pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))] if len(pairs) else pairs

@@ -63,9 +63,16 @@ def triangle_normals(T) -> np.ndarray:
 
 def _gap_on(L, A, B):
     """Gap between projection intervals of A and B (n, 3, 3) on axes L (n, m, 3)."""
-    pa = np.einsum("nmd,nvd->nmv", L, A)
-    pb = np.einsum("nmd,nvd->nmv", L, B)
-    return np.maximum(pb.min(-1) - pa.max(-1), pa.min(-1) - pb.max(-1))
+    L0, L1, L2 = L[:, :, 0], L[:, :, 1], L[:, :, 2]
+
+    def proj(T, v):  # projections of vertex v of every triangle on every axis: (n, m)
+        return L0 * T[:, v, 0, None] + L1 * T[:, v, 1, None] + L2 * T[:, v, 2, None]
+
+    a0, a1, a2 = proj(A, 0), proj(A, 1), proj(A, 2)
+    b0, b1, b2 = proj(B, 0), proj(B, 1), proj(B, 2)
+    amin, amax = np.minimum(np.minimum(a0, a1), a2), np.maximum(np.maximum(a0, a1), a2)
+    bmin, bmax = np.minimum(np.minimum(b0, b1), b2), np.maximum(np.maximum(b0, b1), b2)
+    return np.maximum(bmin - amax, amin - bmax)
 
 
 def _sat(A, B, tol):
@@ -79,9 +86,11 @@ def _sat(A, B, tol):
         np.cross(eA[:, :, None, :], eB[:, None, :, :]).reshape(-1, 9, 3),
         np.cross(nA[:, None, :], eA), np.cross(nB[:, None, :], eB),
     ], axis=1)  # (n, 17, 3)
-    len2 = np.sum(L * L, axis=-1)
-    sA = np.max(np.sum(eA * eA, -1), axis=1)
-    sB = np.max(np.sum(eB * eB, -1), axis=1)
+    len2 = L[..., 0] ** 2 + L[..., 1] ** 2 + L[..., 2] ** 2
+    lA = eA[..., 0] ** 2 + eA[..., 1] ** 2 + eA[..., 2] ** 2
+    lB = eB[..., 0] ** 2 + eB[..., 1] ** 2 + eB[..., 2] ** 2
+    sA = np.maximum(np.maximum(lA[:, 0], lA[:, 1]), lA[:, 2])
+    sB = np.maximum(np.maximum(lB[:, 0], lB[:, 1]), lB[:, 2])
     # scale of each axis family, to decide which are round-off (parallel edges)
     ref = np.concatenate([
         np.stack([sA, sB], 1) ** 2, np.repeat((sA * sB)[:, None], 9, 1),

@@ -1,0 +1,386 @@
+"""Interactive panels and figures of the collision notebook (display code only).
+
+Every panel has a kernel-free form: the ``*_figure`` functions draw static matplotlib
+figures, :func:`sat2d_animation` is a frame-capped JavaScript animation, and the
+PyVista panels render PNGs.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.patches import Polygon
+
+from .. import ui
+from . import kdops as K
+from . import volumes as BV
+from .meshes import rotation
+from .sat import OBB_AXIS_NAMES, obb_separating_axis, polygon_sat
+
+__all__ = [
+    "kdop2d_figure", "sat2d_draw", "sat2d_explorer", "sat2d_animation",
+    "bv_mesh", "bv_rotation_explorer", "obb3d_explorer", "bvh_motion_figure",
+    "table_html",
+]
+
+_COLOURS = {"sphere": "#1f77b4", "welzl": "#17becf", "aabb": "#ff7f0e", "obb": "#2ca02c",
+            "obb_edges": "#98df8a", "dop6": "#d62728", "dop14": "#9467bd",
+            "dop18": "#8c564b", "dop26": "#e377c2"}
+
+
+def table_html(rows, floatfmt: str = ".3g", columns=None):
+    """A list of dicts as an HTML table (for ``IPython.display.HTML``)."""
+    import html
+
+    cols = columns or list(rows[0].keys())
+    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in cols)
+    body = []
+    for r in rows:
+        cells = []
+        for c in cols:
+            v = r.get(c, "")
+            s = format(v, floatfmt) if isinstance(v, float) else str(v)
+            cells.append(f"<td>{html.escape(s)}</td>")
+        body.append("<tr>" + "".join(cells) + "</tr>")
+    return ("<table style='border-collapse:collapse;font-size:12px'><thead><tr>" + head
+            + "</tr></thead><tbody>" + "".join(body) + "</tbody></table>")
+
+
+# ---------------------------------------------------------------------------------------
+# 2D k-DOP
+# ---------------------------------------------------------------------------------------
+
+
+def kdop2d_figure(points, k: int = 8, *, ax=None, figsize=(6.2, 4.6)):
+    """The 2D k-DOP of a point set with every slab's two planes drawn and labelled.
+
+    Each slab ``S_i`` is drawn as its two lines ``n_i·x + d_i^min = 0`` (solid) and
+    ``n_i·x + d_i^max = 0`` (dashed) in the slab's colour; the k-DOP (their
+    intersection) is shaded.
+    """
+    P = np.asarray(points, float)
+    D = K.kdop(P, k)
+    if ax is None:
+        fig = Figure(figsize=figsize, layout="constrained")
+        ax = fig.subplots()
+    else:
+        fig = ax.figure
+    V = K.kdop_vertices(D)
+    c = V.mean(0)
+    V = V[np.argsort(np.arctan2(V[:, 1] - c[1], V[:, 0] - c[0]))]
+    ax.add_patch(Polygon(V, closed=True, fc="#ffe9a8", ec="k", lw=1.5, alpha=0.8,
+                         label=f"{k}-DOP = ∩ slabs"))
+    ax.plot(P[:, 0], P[:, 1], ".", color="#333", ms=3, label="cup outline")
+    span = np.ptp(P, axis=0).max()
+    ctr = P.mean(0)
+    cols = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd"]
+    s = np.linspace(-1.2 * span, 1.2 * span, 2)
+    for i, (n, dmin, dmax) in enumerate(zip(*D)):
+        tdir = np.array([-n[1], n[0]])
+        for d, ls, name in ((dmin, "-", "min"), (dmax, "--", "max")):
+            # points of the line n·x + d = 0: x = -d n + s t
+            base = -d * n
+            base = base + ((ctr - base) @ tdir) * tdir
+            L = base[None] + s[:, None] * tdir[None]
+            ax.plot(L[:, 0], L[:, 1], ls, color=cols[i % 4], lw=1,
+                    label=f"n{i + 1}=({n[0]:.2f},{n[1]:.2f})" if name == "min" else None)
+    lo, hi = P.min(0) - 0.35 * span, P.max(0) + 0.35 * span
+    ax.set_xlim(lo[0], hi[0])
+    ax.set_ylim(lo[1], hi[1])
+    ax.set_aspect("equal")
+    ax.set_title(f"{k}-DOP: slabs n·x + d_min = 0 (solid), n·x + d_max = 0 (dashed)")
+    ax.legend(fontsize=7, loc="upper left", ncol=2)
+    return fig, D
+
+
+# ---------------------------------------------------------------------------------------
+# 2D SAT
+# ---------------------------------------------------------------------------------------
+
+
+def _place(poly, theta, dx, dy):
+    c = poly.mean(0)
+    Rm = np.array([[np.cos(theta), -np.sin(theta)], [np.sin(theta), np.cos(theta)]])
+    return (poly - c) @ Rm.T + c + [dx, dy]
+
+
+class _SAT2D:
+    """Artists of the 2D SAT figure, updated in place."""
+
+    def __init__(self, ax, A, B):
+        self.ax, self.A, self.B = ax, np.asarray(A, float), np.asarray(B, float)
+        self.pa = ax.add_patch(Polygon(self.A, closed=True, fc="#9ecae1", ec="#08519c", alpha=0.8))
+        self.pb = ax.add_patch(Polygon(self.B, closed=True, fc="#fdae6b", ec="#a63603", alpha=0.8))
+        self.axis_lines = [ax.plot([], [], color="0.75", lw=0.8)[0] for _ in range(16)]
+        self.sep_line, = ax.plot([], [], color="#2ca02c", lw=2.5, label="separating axis")
+        self.ia, = ax.plot([], [], color="#08519c", lw=6, solid_capstyle="butt", alpha=0.9)
+        self.ib, = ax.plot([], [], color="#a63603", lw=6, solid_capstyle="butt", alpha=0.9)
+        self.plane, = ax.plot([], [], ":", color="#2ca02c", lw=1.5, label="separating line")
+        self.text = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", fontsize=9)
+        ax.set_aspect("equal")
+        ax.set_xlim(-4, 4)
+        ax.set_ylim(-3.2, 3.2)
+        ax.legend(loc="lower right", fontsize=8)
+
+    def draw(self, theta, dx, dy):
+        B = _place(self.B, theta, dx, dy)
+        self.pb.set_xy(B)
+        r = polygon_sat(self.A, B)
+        s = np.array([-6.0, 6.0])
+        for line, L in zip(self.axis_lines, r.axes):
+            line.set_data(s * L[0], s * L[1])
+        for line in self.axis_lines[len(r.axes):]:
+            line.set_data([], [])
+        # the axis with the largest gap (separating if > 0), with both projection intervals
+        i = int(np.argmax(r.gap))
+        L = r.axes[i]
+        off = np.array([-L[1], L[0]]) * 2.6  # draw the axis beside the shapes
+        self.sep_line.set_data(s * L[0] + off[0], s * L[1] + off[1])
+        self.sep_line.set_color("#2ca02c" if r.separated else "#b3261e")
+        self.sep_line.set_label("separating axis" if r.separated else "best axis (overlap)")
+        ia, ib = r.interval_a[i], r.interval_b[i]
+        self.ia.set_data(ia * L[0] + off[0], ia * L[1] + off[1])
+        self.ib.set_data(ib * L[0] + off[0] + 0.06 * L[1], ib * L[1] + off[1] - 0.06 * L[0])
+        if r.separated:
+            m = 0.5 * (max(ia[0], ib[0]) + min(ia[1], ib[1]))  # middle of the gap
+            tdir = np.array([-L[1], L[0]])
+            self.plane.set_data(m * L[0] + s * tdir[0], m * L[1] + s * tdir[1])
+        else:
+            self.plane.set_data([], [])
+        state = "separated" if r.separated else "overlap (no axis separates)"
+        self.text.set_text(f"{state}\naxis {i} (edge normal of {r.owner[i]}), gap = {r.gap[i]:.3f}")
+        self.ax.legend(loc="lower right", fontsize=8)
+        return r, i
+
+
+def _default_polygons():
+    A = np.array([[-1.6, -0.8], [0.2, -1.2], [0.9, 0.3], [-0.4, 1.1], [-1.5, 0.4]])
+    B = np.array([[0.0, 0.0], [1.4, -0.3], [1.0, 1.0]]) + [0.8, 0.1]
+    return A, B
+
+
+def sat2d_draw(theta=0.4, dx=0.9, dy=0.3, A=None, B=None, figsize=(6, 4.8)):
+    """Static SAT figure: polygon B turned by theta and moved by (dx, dy)."""
+    dA, dB = _default_polygons()
+    fig = Figure(figsize=figsize, layout="constrained")
+    ax = fig.subplots()
+    art = _SAT2D(ax, dA if A is None else A, dB if B is None else B)
+    r, i = art.draw(theta, dx, dy)
+    return fig, r
+
+
+def sat2d_explorer(A=None, B=None):
+    """Sliders turn (θ) and move (dx, dy) polygon B; the best axis and its intervals show."""
+    dA, dB = _default_polygons()
+    panel, ax = ui.figure_panel(figsize=(6, 4.8))
+    art = _SAT2D(ax, dA if A is None else A, dB if B is None else B)
+
+    def update(theta, dx, dy):
+        r, i = art.draw(theta, dx, dy)
+        return {"separated": r.separated, "axis": f"{i} ({r.owner[i]})",
+                "gap": float(r.gap[i]), "axes tested": len(r.axes)}
+
+    controls = {"theta": ui.slider("θ (turn B)", -np.pi, np.pi, 0.02, 0.4),
+                "dx": ui.slider("dx", -2.5, 2.5, 0.02, 0.9),
+                "dy": ui.slider("dy", -2.0, 2.0, 0.02, 0.3)}
+    return ui.Explorer(update, controls, panel)
+
+
+def sat2d_animation(n_frames: int = 40, A=None, B=None):
+    """Kernel-free animation: B slides through A while turning."""
+    dA, dB = _default_polygons()
+    fig = Figure(figsize=(5.2, 4.2), layout="constrained")
+    ax = fig.subplots()
+    art = _SAT2D(ax, dA if A is None else A, dB if B is None else B)
+
+    def frame(i):
+        s = i / max(n_frames - 1, 1)
+        art.draw(2 * np.pi * s, 2.2 - 4.4 * s, 0.3 * np.sin(2 * np.pi * s))
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    FigureCanvasAgg(fig)
+    return ui.animation_html(fig, frame, n_frames, interval=120, max_frames=40)
+
+
+# ---------------------------------------------------------------------------------------
+# PyVista: bounding volumes on a mesh
+# ---------------------------------------------------------------------------------------
+
+
+def _polydata(V, F):
+    import pyvista as pv
+
+    faces = np.hstack([np.full((len(F), 1), 3), F]).ravel()
+    return pv.PolyData(np.asarray(V, float), faces)
+
+
+def bv_mesh(bv):
+    """A PyVista mesh of a bounding volume (sphere, AABB, OBB or k-DOP)."""
+    import pyvista as pv
+    from scipy.spatial import ConvexHull
+
+    if isinstance(bv, BV.Sphere):
+        return pv.Sphere(radius=bv.radius, center=bv.center, theta_resolution=24, phi_resolution=16)
+    if isinstance(bv, BV.AABB):
+        lo, hi = bv.lo, bv.hi
+        return pv.Box(bounds=(lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]))
+    if isinstance(bv, BV.OBB):
+        h = bv.half
+        box = pv.Box(bounds=(-h[0], h[0], -h[1], h[1], -h[2], h[2]))
+        box.points = np.asarray(box.points) @ bv.axes.T + bv.center
+        return box
+    pts = K.kdop_vertices(bv)
+    h = ConvexHull(pts)
+    return _polydata(pts, h.simplices)
+
+
+def _add_bv(p, bv, colour, opacity=0.25):
+    """A bounding volume: translucent faces and its true edges (no triangle diagonals)."""
+    m = bv_mesh(bv)
+    p.add_mesh(m, color=colour, opacity=opacity)
+    if not isinstance(bv, BV.Sphere):
+        edges = m.extract_feature_edges(feature_angle=10, boundary_edges=False,
+                                        non_manifold_edges=False, manifold_edges=False)
+        p.add_mesh(edges, color=colour, line_width=2)
+
+
+class _BVScene:
+    def __init__(self, V, F, kinds, panel):
+        import pyvista as pv
+
+        self.V, self.F, self.kinds = np.asarray(V, float), F, list(kinds)
+        self.built = {k: BV.bounding_volume(self.V, k) for k in self.kinds}
+        self.panel = panel
+        self.pv = pv
+
+    def draw(self, angle, recompute):
+        p = self.panel.plotter
+        R = rotation([1.0, 0.6, 0.2], angle)
+        W = self.V @ R.T
+        rows = []
+        p.clear()
+        nc = p.shape[1]
+        for i, kind in enumerate(self.kinds):
+            p.subplot(i // nc, i % nc)
+            bv0 = self.built[kind]
+            if isinstance(bv0, (BV.Sphere, BV.OBB)):
+                bv = bv0.transformed(R)
+            else:
+                bv = BV.bounding_volume(W, kind) if recompute else bv0
+            ok = bool(np.all(bv.contains(W)))
+            p.add_mesh(_polydata(W, self.F), color="#c8c8c8", smooth_shading=True)
+            _add_bv(p, bv, _COLOURS.get(kind, "k"))
+            label = {"sphere": "sphere", "welzl": "Welzl", "aabb": "AABB", "obb": "OBB",
+                     "obb_edges": "OBB edges"}.get(kind, kind.replace("dop", "") + "-DOP")
+            p.add_text(f"{label}  {'valid' if ok else 'INVALID'}", font_size=8,
+                       color="k" if ok else "red")
+            p.camera_position = "iso"
+            rows.append((kind, ok, bv.volume()))
+        p.link_views()
+        return rows
+
+
+def bv_rotation_explorer(V, F, kinds=("sphere", "aabb", "obb", "dop6", "dop14", "dop18",
+                                      "dop26", "welzl"), window_size=(880, 440)):
+    """The mesh in each bounding volume; a slider rotates the mesh.
+
+    Spheres and OBBs are rotated with it (rotation invariant); AABBs and k-DOPs are
+    recomputed, or, with "recompute" off, left as they were, which shows they no longer
+    contain the mesh (INVALID).
+    """
+    from scipy.spatial import ConvexHull
+
+    panel = ui.PyVistaPanel(window_size=window_size, shape=(2, (len(kinds) + 1) // 2),
+                            border=False)
+    panel.plotter.set_background("white")
+    scene = _BVScene(V, F, kinds, panel)
+    hull = ConvexHull(np.asarray(V, float)).volume
+
+    def update(angle, recompute):
+        rows = scene.draw(angle, recompute)
+        out = {k: f"{vol / hull:.2f}" for k, ok, vol in rows}
+        bad = [k for k, ok, _ in rows if not ok]
+        if bad:
+            out["warning"] = "no longer contain the mesh: " + ", ".join(bad)
+        return out
+
+    controls = {"angle": ui.slider("rotation angle", 0.0, np.pi, 0.05, 0.0, continuous=False),
+                "recompute": ui.toggle("recompute AABB / k-DOP", True)}
+    return ui.Explorer(update, controls, panel)
+
+
+# ---------------------------------------------------------------------------------------
+# PyVista: OBB–OBB
+# ---------------------------------------------------------------------------------------
+
+
+def obb3d_explorer(window_size=(520, 400)):
+    """Two boxes; sliders turn B about two axes and move it; the SAT verdict colours them.
+
+    The readout names the first separating axis among the 15 (A0..A2, B0..B2, Ai×Bj).
+    """
+    import pyvista as pv
+
+    panel = ui.PyVistaPanel(window_size=window_size)
+    p = panel.plotter
+    p.set_background("white")
+    A = BV.OBB(np.zeros(3), rotation([0, 0, 1], 0.3), np.array([1.2, 0.6, 0.4]))
+
+    state = {}
+
+    def update(yaw, pitch, dx, dz):
+        Rb = rotation([0, 0, 1], yaw) @ rotation([1, 0, 0], pitch)
+        B = BV.OBB(np.array([dx, 0.5, dz]), Rb, np.array([0.9, 0.5, 0.3]))
+        info = obb_separating_axis(A, B)
+        p.clear()
+        colour = "#b3261e" if info["overlap"] else "#2ca02c"
+        _add_bv(p, A, "#3182bd", opacity=0.5)
+        _add_bv(p, B, colour, opacity=0.5)
+        if not info["overlap"]:
+            L = info["axis"]
+            mid = 0.5 * (A.center + B.center)
+            p.add_mesh(pv.Arrow(start=mid - 1.5 * L, direction=L, scale=3.0), color="#2ca02c")
+        p.add_text("overlap" if info["overlap"] else f"separated by {info['name']}",
+                   font_size=10, color=colour)
+        p.camera_position = [(5.5, -9, 5.5), (0.8, 0.2, 0), (0, 0, 1)]
+        state["info"] = info
+        return {"overlap": info["overlap"], "separating axis": info["name"] or "none",
+                "largest margin": float(info["margins"].max())}
+
+    controls = {"yaw": ui.slider("yaw B", -np.pi, np.pi, 0.05, 0.6),
+                "pitch": ui.slider("pitch B", -np.pi / 2, np.pi / 2, 0.05, 0.4),
+                "dx": ui.slider("dx", -3.0, 3.0, 0.05, 2.0),
+                "dz": ui.slider("dz", -2.0, 2.0, 0.05, 0.3)}
+    ex = ui.Explorer(update, controls, panel)
+    ex.state = state
+    return ex
+
+
+# ---------------------------------------------------------------------------------------
+# BVH comparison
+# ---------------------------------------------------------------------------------------
+
+
+def bvh_motion_figure(out, figsize=(10, 3.6)):
+    """BV tests and time per frame for each bounding volume, and the totals."""
+    fig = Figure(figsize=figsize, layout="constrained")
+    ax1, ax2, ax3 = fig.subplots(1, 3, gridspec_kw={"width_ratios": [1.2, 1.2, 1]})
+    kinds = out["kinds"]
+    f = np.arange(out["frames"])
+    for k in kinds:
+        ax1.plot(f, out[k]["bv_tests"], "-o", ms=2.5, color=_COLOURS[k], label=k)
+        ax2.plot(f, out[k]["time_ms"], "-o", ms=2.5, color=_COLOURS[k], label=k)
+    ax1.set(xlabel="frame", ylabel="BV tests", title="bounding-volume tests per frame")
+    ax2.set(xlabel="frame", ylabel="ms", title="query time per frame")
+    ax1.legend(fontsize=7, ncol=2)
+    x = np.arange(len(kinds))
+    tot_t = np.array([out[k]["time_ms"].sum() for k in kinds])
+    tot_tri = np.array([out[k]["tri_tests"].sum() for k in kinds])
+    ax3.bar(x, tot_t / tot_t.max(), color=[_COLOURS[k] for k in kinds], label="time")
+    ax3.plot(x, tot_tri / tot_tri.max(), "k^", label="triangle tests")
+    ax3.set_xticks(x, [k.replace("dop", "") + ("-DOP" if k.startswith("dop") else "")
+                       for k in kinds], rotation=45, fontsize=8)
+    ax3.set(title="totals (relative to the largest)", ylim=(0, 1.1))
+    ax3.legend(fontsize=7)
+    return fig
