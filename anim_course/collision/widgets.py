@@ -112,7 +112,8 @@ class _SAT2D:
         self.pa = ax.add_patch(Polygon(self.A, closed=True, fc="#9ecae1", ec="#08519c", alpha=0.8))
         self.pb = ax.add_patch(Polygon(self.B, closed=True, fc="#fdae6b", ec="#a63603", alpha=0.8))
         self.axis_lines = [ax.plot([], [], color="0.75", lw=0.8)[0] for _ in range(16)]
-        self.sep_line, = ax.plot([], [], color="#2ca02c", lw=2.5, label="separating axis")
+        self.sep_line, = ax.plot([], [], color="#2ca02c", lw=2.5,
+                                 label="best axis (green: separating, red: overlap)")
         self.ia, = ax.plot([], [], color="#08519c", lw=6, solid_capstyle="butt", alpha=0.9)
         self.ib, = ax.plot([], [], color="#a63603", lw=6, solid_capstyle="butt", alpha=0.9)
         self.plane, = ax.plot([], [], ":", color="#2ca02c", lw=1.5, label="separating line")
@@ -137,7 +138,6 @@ class _SAT2D:
         off = np.array([-L[1], L[0]]) * 2.6  # draw the axis beside the shapes
         self.sep_line.set_data(s * L[0] + off[0], s * L[1] + off[1])
         self.sep_line.set_color("#2ca02c" if r.separated else "#b3261e")
-        self.sep_line.set_label("separating axis" if r.separated else "best axis (overlap)")
         ia, ib = r.interval_a[i], r.interval_b[i]
         self.ia.set_data(ia * L[0] + off[0], ia * L[1] + off[1])
         self.ib.set_data(ib * L[0] + off[0] + 0.06 * L[1], ib * L[1] + off[1] - 0.06 * L[0])
@@ -149,7 +149,6 @@ class _SAT2D:
             self.plane.set_data([], [])
         state = "separated" if r.separated else "overlap (no axis separates)"
         self.text.set_text(f"{state}\naxis {i} (edge normal of {r.owner[i]}), gap = {r.gap[i]:.3f}")
-        self.ax.legend(loc="lower right", fontsize=8)
         return r, i
 
 
@@ -186,11 +185,12 @@ def sat2d_explorer(A=None, B=None):
     return ui.Explorer(update, controls, panel)
 
 
-def sat2d_animation(n_frames: int = 40, A=None, B=None):
+def sat2d_animation(n_frames: int = 40, A=None, B=None, dpi: float = 60):
     """Kernel-free animation: B slides through A while turning."""
     dA, dB = _default_polygons()
-    fig = Figure(figsize=(5.2, 4.2), layout="constrained")
+    fig = Figure(figsize=(5.2, 4.2))  # fixed layout: no re-layout on every frame
     ax = fig.subplots()
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.07, top=0.98)
     art = _SAT2D(ax, dA if A is None else A, dB if B is None else B)
 
     def frame(i):
@@ -200,7 +200,7 @@ def sat2d_animation(n_frames: int = 40, A=None, B=None):
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     FigureCanvasAgg(fig)
-    return ui.animation_html(fig, frame, n_frames, interval=120, max_frames=40)
+    return ui.animation_html(fig, frame, n_frames, interval=120, max_frames=40, dpi=dpi)
 
 
 # ---------------------------------------------------------------------------------------
