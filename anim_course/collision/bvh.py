@@ -96,6 +96,8 @@ class BVH:
     bv: dict
     build_ms: float = 0.0
     leaves: np.ndarray = field(default=None, repr=False)
+    leaf_vidx: np.ndarray = field(default=None, repr=False)
+    inner_levels: list = field(default=None, repr=False)
 
     @property
     def n_nodes(self) -> int:
@@ -119,30 +121,32 @@ class BVH:
                          for a, b in zip(self.bv["d_min"], self.bv["d_max"])])
 
 
-def _leaf_minmax(bvh_order, F, leaves, start, proj):
-    """Per-leaf min/max of projected vertex values proj (nv, m); leaves sorted by start."""
-    PT = np.ascontiguousarray(proj.T)  # (m, nv): reductions run along contiguous rows
-    Fo = F[bvh_order]
-    p0, p1, p2 = PT[:, Fo[:, 0]], PT[:, Fo[:, 1]], PT[:, Fo[:, 2]]
-    tlo = np.minimum(np.minimum(p0, p1), p2)  # per triangle, then per leaf
-    thi = np.maximum(np.maximum(p0, p1), p2)
-    offs = start[leaves]
-    return np.minimum.reduceat(tlo, offs, axis=1).T, np.maximum.reduceat(thi, offs, axis=1).T
+def _leaf_vertex_matrix(bvh: "BVH") -> np.ndarray:
+    """(n_leaves, 3 leaf_size) vertex ids of each leaf's triangles (padded by repeats)."""
+    st, ct = bvh.start[bvh.leaves], bvh.count[bvh.leaves]
+    idx = st[:, None] + np.minimum(np.arange(bvh.leaf_size)[None, :], ct[:, None] - 1)
+    return bvh.F[bvh.order[idx]].reshape(len(st), -1)
 
 
 def _refit_minmax(bvh: BVH, proj: np.ndarray):
-    """lo/hi of projections for every node: leaves from vertices, then bottom-up."""
+    """lo/hi of projections (nv, m) for every node: leaves from their vertices, then
+    bottom-up min/max of the two children (exact for AABBs and k-DOPs)."""
+    PT = np.ascontiguousarray(proj.T)  # (m, nv): one contiguous row per axis
+    VI = bvh.leaf_vidx
+    lo_l = PT[:, VI[:, 0]]
+    hi_l = lo_l.copy()
+    for c in range(1, VI.shape[1]):  # over the few vertices of a leaf, not over leaves
+        x = PT[:, VI[:, c]]
+        np.minimum(lo_l, x, out=lo_l)
+        np.maximum(hi_l, x, out=hi_l)
     m = proj.shape[1]
-    lo = np.empty((bvh.n_nodes, m))
-    hi = np.empty((bvh.n_nodes, m))
-    lmin, lmax = _leaf_minmax(bvh.order, bvh.F, bvh.leaves, bvh.start, proj)
-    lo[bvh.leaves], hi[bvh.leaves] = lmin, lmax
-    for nodes in reversed(bvh.levels):  # deepest level first
-        inner = nodes[bvh.left[nodes] >= 0]
-        if len(inner):
-            lo[inner] = np.minimum(lo[bvh.left[inner]], lo[bvh.right[inner]])
-            hi[inner] = np.maximum(hi[bvh.left[inner]], hi[bvh.right[inner]])
-    return lo, hi
+    lo = np.empty((m, bvh.n_nodes))
+    hi = np.empty((m, bvh.n_nodes))
+    lo[:, bvh.leaves], hi[:, bvh.leaves] = lo_l, hi_l
+    for inner, lft, rgt in bvh.inner_levels:  # deepest level first
+        lo[:, inner] = np.minimum(lo[:, lft], lo[:, rgt])
+        hi[:, inner] = np.maximum(hi[:, lft], hi[:, rgt])
+    return np.ascontiguousarray(lo.T), np.ascontiguousarray(hi.T)
 
 
 def _level_bvs(bvh: BVH, kind: str) -> dict:
@@ -279,6 +283,12 @@ def build_bvh(V, F, kind: str = "aabb", leaf_size: int = 4) -> BVH:
     leaves = leaves[np.argsort(start[leaves])]
     bvh = BVH(V, F, kind, leaf_size, order, start, count, left, right, depth, levels, {},
               leaves=leaves)
+    bvh.leaf_vidx = _leaf_vertex_matrix(bvh)
+    bvh.inner_levels = []
+    for nodes in reversed(levels):  # precomputed once: the refit's bottom-up schedule
+        inner = nodes[left[nodes] >= 0]
+        if len(inner):
+            bvh.inner_levels.append((inner, left[inner], right[inner]))
     bvh.bv = _node_bvs(bvh, np.eye(3), np.zeros(3))
     bvh.build_ms = 1e3 * (time.perf_counter() - t0)
     return bvh

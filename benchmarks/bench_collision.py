@@ -1,0 +1,93 @@
+"""Collision detection: batched OBB–OBB SAT and BVH queries.
+
+Figures (issue 10):
+
+* batched OBB–OBB SAT over 1,000,000 random pairs: target over 1,000,000 pairs/s, i.e.
+  under 1000 ms; baseline: the same test without precomputation (every axis in world
+  space, both boxes projected), same pairs;
+* a BVH query between two 20,000-triangle tori in close contact: target under 50 ms
+  (build excluded: the hierarchy is built once per mesh);
+* the BVH query against brute-force all-pairs triangle tests on a smaller case (two
+  800-triangle tori), both in this run.
+
+Run: ``python benchmarks/bench_collision.py`` or ``python benchmarks/run.py collision``.
+"""
+
+from __future__ import annotations
+
+import pathlib
+import sys
+
+import numpy as np
+
+HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(HERE.parent))
+
+from harness import Case, main  # noqa: E402
+
+from anim_course.collision import obb_overlap  # noqa: E402
+from anim_course.collision.bvh import all_pairs_intersect, build_bvh, mesh_intersect  # noqa: E402
+from anim_course.collision.meshes import rotation, torus  # noqa: E402
+from anim_course.collision.rules import _world_axes_test, random_obbs  # noqa: E402
+
+N_PAIRS = 1_000_000
+_rng = np.random.default_rng(0)
+A_BOXES = random_obbs(_rng, N_PAIRS)
+B_BOXES = random_obbs(_rng, N_PAIRS)
+
+# two 20,000-triangle tori, B turned and pushed into A by 1/3 of the tube radius
+BIG = torus(R=1.0, r=0.3, nu=100, nv=100)
+POSE = (rotation([1.0, 0.0, 0.0], 0.3), np.array([2.0 + 2 * 0.3 - 0.1, 0.0, 0.0]))
+BIG_BVH = {k: (build_bvh(*BIG, kind=k), build_bvh(*BIG, kind=k)) for k in ("dop18", "dop14", "obb", "aabb")}
+
+SMALL = torus(R=1.0, r=0.3, nu=40, nv=10)  # 800 triangles
+SMALL_BVH = (build_bvh(*SMALL, kind="dop18"), build_bvh(*SMALL, kind="dop18"))
+
+_last = {}
+
+
+def _obb():
+    _last["obb"] = obb_overlap(A_BOXES, B_BOXES)
+
+
+def _bvh(kind):
+    def run():
+        res = mesh_intersect(*BIG_BVH[kind], POSE)
+        _last[kind] = res
+    return run
+
+
+def _small_bvh():
+    _last["small"] = mesh_intersect(*SMALL_BVH, POSE).pairs
+
+
+def _small_brute():
+    _last["brute"] = all_pairs_intersect(*SMALL, *SMALL, POSE)
+
+
+CASES = [
+    Case("OBB-OBB SAT, 1e6 pairs, world axes (baseline)",
+         lambda: _world_axes_test(*A_BOXES, *B_BOXES), repeat=3),
+    Case("OBB-OBB SAT, 1e6 pairs, batched 15 axes", _obb,
+         baseline="OBB-OBB SAT, 1e6 pairs, world axes (baseline)", target_ms=1000.0,
+         note="target: > 1e6 pairs/s"),
+    Case("BVH query 2x20k tris, close contact, 18-DOP", _bvh("dop18"), target_ms=50.0),
+    Case("BVH query 2x20k tris, close contact, 14-DOP", _bvh("dop14"), target_ms=50.0),
+    Case("BVH query 2x20k tris, close contact, OBB", _bvh("obb"), target_ms=50.0),
+    Case("BVH query 2x20k tris, close contact, AABB", _bvh("aabb"), target_ms=50.0),
+    Case("all-pairs brute force, 2x800 tris (baseline)", _small_brute, repeat=3),
+    Case("BVH query 2x800 tris, 18-DOP", _small_bvh,
+         baseline="all-pairs brute force, 2x800 tris (baseline)"),
+]
+
+
+if __name__ == "__main__":
+    rows = main(CASES, "collision")
+    obb = next(r for r in rows if r.figure.startswith("OBB-OBB SAT, 1e6 pairs, batched"))
+    print(f"\nbatched OBB-OBB: {N_PAIRS / (obb.median_ms / 1e3) / 1e6:.2f} million pairs/s")
+    res = _last["dop18"]
+    print(f"20k x 20k (18-DOP): {len(res.pairs)} intersecting pairs, {res.bv_tests} BV tests, "
+          f"{res.tri_tests} triangle tests (all pairs would be {len(BIG[1]) ** 2:.1e})")
+    assert np.array_equal(_last["small"], _last["brute"]), "BVH and brute force disagree"
+    print(f"2x800: BVH and brute force agree on {len(_last['brute'])} pairs")
