@@ -55,9 +55,12 @@ def _batched_test_us(bv, m: int = 20000) -> float:
         def f():
             return np.all((bv.d_min <= d_max) & (d_min <= bv.d_max), axis=1)
     f()
-    t0 = time.perf_counter()
-    f()
-    return 1e6 * (time.perf_counter() - t0) / m
+    best = np.inf
+    for _ in range(3):  # best of three: the machine may be busy
+        t0 = time.perf_counter()
+        f()
+        best = min(best, time.perf_counter() - t0)
+    return 1e6 * best / m
 
 
 def compare_bounding_volumes(points, kinds=("sphere", "welzl", "aabb", "obb", "obb_edges",

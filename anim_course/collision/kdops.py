@@ -160,14 +160,14 @@ def kdop(points, k: int) -> KDOP:
     --------
     >>> n, d_min, d_max = kdop([[0, 0, 0], [1, 2, 3]], 6)
     >>> d_min, d_max
-    (array([-1., -2., -3.]), array([-0., -0., -0.]))
+    (array([-1., -2., -3.]), array([0., 0., 0.]))
     """
     P = as_points(points, "points", dim=(2, 3), min_points=1)
     normals = kdop_axes(k, P.shape[1])
     proj = P @ normals.T  # (n, k/2): n_i · x_j
     # notes: planes n_i·x + d = 0  ->  d = -n_i·x ; d_min < d_max
-    d_min = -proj.max(axis=0)
-    d_max = -proj.min(axis=0)
+    d_min = -proj.max(axis=0) + 0.0  # (+ 0.0 turns -0.0 into 0.0 for display)
+    d_max = -proj.min(axis=0) + 0.0
     return KDOP(normals, d_min, d_max)
 
 
@@ -192,7 +192,7 @@ def kdop_intervals(D) -> tuple[np.ndarray, np.ndarray]:
     (array([0., 0.]), array([2., 1.]))
     """
     D = _as_kdop(D, "D")
-    return -D.d_max, -D.d_min
+    return -D.d_max + 0.0, -D.d_min + 0.0
 
 
 def kdop_contains(D, points, tol: float = 1e-9) -> np.ndarray:

@@ -341,7 +341,7 @@ def _exp_reduce_dim(rng, n):
 
 
 def _exp_sphere_pretest(rng, n):
-    polys = [rng.normal(size=(12, 3)) * 0.5 + rng.uniform(-6, 6, 3) for _ in range(2 * n)]
+    polys = [rng.normal(size=(12, 3)) * 0.5 + rng.uniform(-2.5, 2.5, 3) for _ in range(2 * n)]
     spheres = [ritter_sphere(P) for P in polys]  # precomputed once per object
     pairs = [(2 * i, 2 * i + 1) for i in range(n)]
 

@@ -121,7 +121,7 @@ class _SAT2D:
         ax.set_aspect("equal")
         ax.set_xlim(-4, 4)
         ax.set_ylim(-3.2, 3.2)
-        ax.legend(loc="lower right", fontsize=8)
+        ax.legend(loc="upper right", fontsize=8)
 
     def draw(self, theta, dx, dy):
         B = _place(self.B, theta, dx, dy)
