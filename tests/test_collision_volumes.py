@@ -156,8 +156,12 @@ def test_update_under_rotation():
     assert box.transformed(R, t).contains(W).all()
     tight = box.transformed(R, t, points=V)
     assert tight.contains(W).all() and tight.volume() <= box.transformed(R, t).volume()
-    D = K.kdop(W, 18)
-    assert K.kdop_contains(D, W).all()
+    D = K.kdop(V, 18)
+    exact, approx = D.transformed(R, t, points=V), D.transformed(R, t)
+    assert K.kdop_contains(exact, W).all() and K.kdop_contains(approx, W).all()
+    assert np.allclose(exact.d_min, K.kdop(W, 18).d_min)
+    assert exact.volume() <= approx.volume() + 1e-9
+    assert not K.kdop_contains(D, W).all()  # the stale one fails
 
 
 def test_overlap_tests_are_conservative():

@@ -72,6 +72,21 @@ class KDOP(NamedTuple):
         """Volume (area in 2D) of the polytope (see :func:`kdop_volume`)."""
         return kdop_volume(self)
 
+    def transformed(self, R=None, t=None, points=None) -> "KDOP":
+        """The k-DOP after the motion ``x' = R x + t`` (same fixed axes).
+
+        A k-DOP is not rotation invariant: its normals stay fixed in space. With the
+        original ``points`` it is recomputed exactly (the tight k-DOP of the moved
+        points); without them it is the k-DOP of the moved polytope's vertices, which
+        contains the moved object but is looser (Klosowski et al.'s approximate update).
+        """
+        from .volumes import check_pose
+
+        d = self.normals.shape[1]
+        R, t = check_pose(R, t, d)
+        src = kdop_vertices(self) if points is None else as_points(points, "points", dim=d)
+        return kdop(src @ R.T + t, self.k)
+
 
 def kdop_axes(k: int, dim: int = 3) -> np.ndarray:
     """The notes' ``k/2`` unit normals of a k-DOP.
