@@ -8,7 +8,8 @@ The rules make tests faster, more stable and more accurate:
    distances of bounding spheres, no square roots;
 3. precompute (预先完成的计算): OBB–OBB in A's frame with ``R = Aᵀ B`` computed once, instead
    of projecting both boxes on 15 world-space axes;
-4. reorder the rejection tests (改变内部顺序): OBB–OBB face axes before edge axes;
+4. reorder the rejection tests (改变内部顺序): OBB–OBB axes in the order of how often they
+   separate (learned on other pairs) against the reverse order;
 5. reduce the dimension (降低维度): point-in-triangle in 2D after dropping the dominant
    normal coordinate;
 6. reuse the previous result (充分利用上次的测试结果): test last frame's separating axis
@@ -202,15 +203,24 @@ def _staged(m, order):
 
 
 def _exp_reorder(rng, n):
-    A, B = random_obbs(rng, n), random_obbs(rng, n)
-    m = _obb_margins(*A, *B, 1e-9)
-    faces_first = list(range(15))
-    edges_first = list(range(6, 15)) + list(range(6))
-    ta, (ra, ea) = _time(lambda: _staged(m, edges_first))
-    tb, (rb, eb) = _time(lambda: _staged(m, faces_first))
-    return _row("reorder the tests", "改变测试顺序", "edge×edge axes first",
-                "face axes first", ta, tb, np.array_equal(np.sort(ra), np.sort(rb)),
-                f"axis evaluations {ea} → {eb} ({ea / max(eb, 1):.2f}x fewer)")
+    # how often each of the 15 axes separates, learned on one set of pairs, decides the
+    # order on a fresh set: most-often-separating first (the rule) vs last (baseline)
+    A, B = random_obbs(rng, n, spread=1.2, size=(0.05, 1.0)), random_obbs(rng, n, spread=1.2, size=(0.05, 1.0))
+    train = _obb_margins(*(x[: n // 2] for x in A), *(x[: n // 2] for x in B), 1e-9) > 0
+    freq = train.mean(axis=0)
+    best = list(np.argsort(-freq, kind="stable"))
+    worst = best[::-1]
+    m = _obb_margins(*(x[n // 2:] for x in A), *(x[n // 2:] for x in B), 1e-9)
+    ta, (ra, ea) = _time(lambda: _staged(m, worst))
+    tb, (rb, eb) = _time(lambda: _staged(m, best))
+    from .sat import OBB_AXIS_NAMES
+
+    return _row("reorder the tests", "改变测试顺序", "rarely separating axes first",
+                "most often separating axes first", ta, tb,
+                np.array_equal(np.sort(ra), np.sort(rb)),
+                f"axis evaluations {ea} → {eb} ({ea / max(eb, 1):.2f}x fewer) on {n - n // 2} "
+                f"fresh OBB pairs; best first: {OBB_AXIS_NAMES[best[0]]}, "
+                f"{OBB_AXIS_NAMES[best[1]]}, …")
 
 
 def _exp_reuse(rng, n, frames=10):
