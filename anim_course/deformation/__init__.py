@@ -1,0 +1,27 @@
+"""Deformation (变形): FFD, EFFD and cage-based deformation (lecture 13).
+
+Deformation changes an object's shape while keeping its topology (拓扑关系保持不变);
+unlike morphing it has no target shape, so space deformation is also called free-form
+deformation (自由变形). The methods here act on space, not on a representation: they move
+any points (mesh vertices, samples, control points of surfaces).
+
+* :mod:`.ffd` – Sederberg & Parry's FFD on a parallelepiped lattice (3D and 2D).
+* :mod:`.effd` – Coquillart's extended FFD: tricubic blocks, composite (cylindrical)
+  lattices, local coordinates by Newton's method.
+* :mod:`.cage` – cage-based deformation with mean value coordinates (2D and 3D).
+* :mod:`.harmonic` – harmonic coordinates on a 2D grid (positive in concave cages).
+* :mod:`.shapes` – generated shapes and cages for the notebook.
+
+Display code is in :mod:`.widgets` (not imported here).
+"""
+
+from .ffd import (FFDLattice, bernstein, bernstein_derivative, ffd, ffd_2d, ffd_lattice,
+                  ffd_lattice_2d, ffd_local_coords, ffd_local_coords_2d, ffd_weights)
+from .cage import (CageDeformer, box_cage, cage_deform, check_closed_cage,
+                   mean_value_coordinates)
+
+__all__ = [
+    "FFDLattice", "bernstein", "bernstein_derivative", "ffd", "ffd_2d", "ffd_lattice",
+    "ffd_lattice_2d", "ffd_local_coords", "ffd_local_coords_2d", "ffd_weights",
+    "CageDeformer", "box_cage", "cage_deform", "check_closed_cage", "mean_value_coordinates",
+]

@@ -1,0 +1,373 @@
+"""Free-form deformation (FFD, 自由变形) of Sederberg & Parry.
+
+The object is not edited directly: it is embedded in a parallelepiped lattice
+(平行六面体控制格) of control points, and when the lattice is deformed the object
+follows. The three steps, as in the lecture:
+
+1. a local frame ``X0, S, T, U`` and the lattice of control points
+   ``P_ijk = X0 + (i/l) S + (j/m) T + (k/n) U``                    (:func:`ffd_lattice`);
+2. the local coordinates ``(s, t, u)`` of each point ``X`` from the cross products
+   ``s = (T×U)·(X−X0) / ((T×U)·S)``, ``t = (S×U)·(X−X0) / ((S×U)·T)``,
+   ``u = (S×T)·(X−X0) / ((S×T)·U)``                                (:func:`ffd_local_coords`);
+3. the deformed position, a trivariate Bernstein sum over the moved control points
+   ``X_ffd = Σ_i Σ_j Σ_k C(l,i) C(m,j) C(n,k) (1−s)^(l−i) s^i (1−t)^(m−j) t^j
+   (1−u)^(n−k) u^k P_ijk``                                        (:func:`ffd`).
+
+A 2D version (:func:`ffd_lattice_2d`, :func:`ffd_local_coords_2d`, :func:`ffd_2d`) is used
+for the teaching figures. Points outside the lattice (any local coordinate outside
+[0, 1]) are left unchanged, as in the original method.
+
+References
+----------
+.. [1] T. W. Sederberg and S. R. Parry, "Free-form deformation of solid geometric
+   models", SIGGRAPH 1986, pp. 151–160.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.special import comb
+
+from .._checks import as_array, as_points, check_int, describe
+
+__all__ = [
+    "FFDLattice",
+    "bernstein",
+    "bernstein_derivative",
+    "ffd_lattice",
+    "ffd_lattice_2d",
+    "ffd_local_coords",
+    "ffd_local_coords_2d",
+    "ffd_weights",
+    "ffd",
+    "ffd_2d",
+]
+
+
+@dataclass(frozen=True)
+class FFDLattice:
+    """A parallelepiped FFD lattice (undeformed).
+
+    Attributes
+    ----------
+    origin : ndarray, shape (d,)
+        ``X0``, the corner of the lattice.
+    axes : ndarray, shape (d, d)
+        The edge vectors ``S, T, U`` (rows; ``S, T`` in 2D).
+    degrees : tuple of int
+        ``(l, m, n)`` (``(l, m)`` in 2D): the lattice has ``l+1`` planes along S, etc.
+    points : ndarray, shape (l+1, m+1, n+1, d)
+        The undeformed control points ``P_ijk`` (``(l+1, m+1, d)`` in 2D).
+    """
+
+    origin: np.ndarray
+    axes: np.ndarray
+    degrees: tuple
+    points: np.ndarray
+
+    @property
+    def dim(self) -> int:
+        """Dimension of the space (2 or 3)."""
+        return int(self.origin.shape[0])
+
+    def copy_points(self) -> np.ndarray:
+        """A writable copy of the control points, to move."""
+        return self.points.copy()
+
+
+def bernstein(degree: int, s) -> np.ndarray:
+    """Bernstein basis polynomials ``B_i^l(s) = C(l, i) (1−s)^(l−i) s^i``.
+
+    Parameters
+    ----------
+    degree : int
+        ``l`` (>= 0).
+    s : array_like, shape (n,)
+        Parameter values.
+
+    Returns
+    -------
+    ndarray, shape (n, l+1)
+        ``B[p, i] = B_i^l(s_p)``; each row sums to 1.
+
+    Examples
+    --------
+    >>> bernstein(3, [0.5]).round(3)
+    array([[0.125, 0.375, 0.375, 0.125]])
+    """
+    degree = check_int(degree, "degree", low=0)
+    s = np.atleast_1d(np.asarray(s, dtype=float))
+    i = np.arange(degree + 1)
+    c = comb(degree, i)
+    # B_i^l(s) = C(l,i) (1-s)^(l-i) s^i  (lecture: trivariate Bernstein sum of FFD)
+    return c * (1.0 - s[:, None]) ** (degree - i) * s[:, None] ** i
+
+
+def bernstein_derivative(degree: int, s) -> np.ndarray:
+    """Derivatives ``d/ds B_i^l(s) = l (B_(i−1)^(l−1)(s) − B_i^(l−1)(s))``.
+
+    Examples
+    --------
+    >>> bernstein_derivative(1, [0.3])
+    array([[-1.,  1.]])
+    """
+    degree = check_int(degree, "degree", low=0)
+    s = np.atleast_1d(np.asarray(s, dtype=float))
+    out = np.zeros((s.shape[0], degree + 1))
+    if degree == 0:
+        return out
+    b = bernstein(degree - 1, s)
+    out[:, 1:] += degree * b
+    out[:, :-1] -= degree * b
+    return out
+
+
+def _check_frame(origin, axes_names, axes, dim):
+    origin = as_array(origin, "origin", shape=(dim,))
+    vecs = [as_array(a, n, shape=(dim,)) for n, a in zip(axes_names, axes)]
+    A = np.stack(vecs)
+    vol = float(np.linalg.det(A))
+    scale = float(np.prod(np.linalg.norm(A, axis=1)))
+    if scale == 0.0 or abs(vol) <= 1e-12 * scale:
+        names = ", ".join(axes_names)
+        raise ValueError(
+            f"degenerate lattice: the edge vectors {names} must be linearly independent "
+            f"(non-zero volume), got det = {vol:.3g} for {A.tolist()}"
+        )
+    return origin, A
+
+
+def ffd_lattice(origin, S, T, U, l: int, m: int, n: int) -> FFDLattice:
+    """Build a parallelepiped lattice of ``(l+1)(m+1)(n+1)`` control points.
+
+    Parameters
+    ----------
+    origin : array_like, shape (3,)
+        ``X0``, a corner of the lattice.
+    S, T, U : array_like, shape (3,)
+        Edge vectors of the parallelepiped (linearly independent).
+    l, m, n : int
+        Number of intervals along S, T and U (>= 1); the Bernstein degrees.
+
+    Returns
+    -------
+    FFDLattice
+        With ``points[i, j, k] = X0 + (i/l) S + (j/m) T + (k/n) U``.
+
+    Raises
+    ------
+    ValueError
+        If S, T, U are (nearly) coplanar or a degree is < 1.
+
+    References
+    ----------
+    Sederberg & Parry (1986), section 3.
+
+    Examples
+    --------
+    >>> lat = ffd_lattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], 3, 3, 3)
+    >>> lat.points.shape
+    (4, 4, 4, 3)
+    >>> lat.points[3, 0, 1].tolist()
+    [1.0, 0.0, 0.3333333333333333]
+    """
+    origin, A = _check_frame(origin, ("S", "T", "U"), (S, T, U), 3)
+    l = check_int(l, "l", low=1)
+    m = check_int(m, "m", low=1)
+    n = check_int(n, "n", low=1)
+    i = np.arange(l + 1) / l
+    j = np.arange(m + 1) / m
+    k = np.arange(n + 1) / n
+    # P_ijk = X0 + i/l S + j/m T + k/n U
+    P = (origin + i[:, None, None, None] * A[0] + j[None, :, None, None] * A[1]
+         + k[None, None, :, None] * A[2])
+    return FFDLattice(origin, A, (l, m, n), P)
+
+
+def ffd_lattice_2d(origin, S, T, l: int, m: int) -> FFDLattice:
+    """The 2D lattice ``P_ij = X0 + (i/l) S + (j/m) T`` (teaching figures).
+
+    Examples
+    --------
+    >>> ffd_lattice_2d([0, 0], [2, 0], [0, 1], 2, 1).points[1, 1].tolist()
+    [1.0, 1.0]
+    """
+    origin, A = _check_frame(origin, ("S", "T"), (S, T), 2)
+    l = check_int(l, "l", low=1)
+    m = check_int(m, "m", low=1)
+    i = np.arange(l + 1) / l
+    j = np.arange(m + 1) / m
+    P = origin + i[:, None, None] * A[0] + j[None, :, None] * A[1]
+    return FFDLattice(origin, A, (l, m), P)
+
+
+def ffd_local_coords(points, origin, S, T, U) -> np.ndarray:
+    """Local coordinates ``(s, t, u)`` of points in the frame ``X0, S, T, U``.
+
+    Parameters
+    ----------
+    points : array_like, shape (N, 3)
+    origin, S, T, U : array_like, shape (3,)
+
+    Returns
+    -------
+    ndarray, shape (N, 3)
+        ``s = (T×U)·(X−X0) / ((T×U)·S)``, ``t = (S×U)·(X−X0) / ((S×U)·T)``,
+        ``u = (S×T)·(X−X0) / ((S×T)·U)``; inside the lattice all three lie in [0, 1].
+
+    Raises
+    ------
+    ValueError
+        For points that are not 3D or a degenerate frame.
+
+    Examples
+    --------
+    >>> ffd_local_coords([[1, 1, 1]], [0, 0, 0], [2, 0, 0], [0, 4, 0], [0, 0, 1]).tolist()
+    [[0.5, 0.25, 1.0]]
+    """
+    X = as_points(points, "points", dim=3)
+    X0, A = _check_frame(origin, ("S", "T", "U"), (S, T, U), 3)
+    S, T, U = A
+    TxU, SxU, SxT = np.cross(T, U), np.cross(S, U), np.cross(S, T)
+    d = X - X0
+    # the cross-product formulas of Sederberg & Parry
+    s = d @ TxU / (TxU @ S)
+    t = d @ SxU / (SxU @ T)
+    u = d @ SxT / (SxT @ U)
+    return np.stack([s, t, u], axis=1)
+
+
+def ffd_local_coords_2d(points, origin, S, T) -> np.ndarray:
+    """2D local coordinates: ``s = (X−X0)×T / (S×T)``, ``t = S×(X−X0) / (S×T)``.
+
+    Examples
+    --------
+    >>> ffd_local_coords_2d([[1, 1]], [0, 0], [2, 0], [0, 2]).tolist()
+    [[0.5, 0.5]]
+    """
+    X = as_points(points, "points", dim=2)
+    X0, A = _check_frame(origin, ("S", "T"), (S, T), 2)
+    S, T = A
+    d = X - X0
+    cross = S[0] * T[1] - S[1] * T[0]
+    s = (d[:, 0] * T[1] - d[:, 1] * T[0]) / cross
+    t = (S[0] * d[:, 1] - S[1] * d[:, 0]) / cross
+    return np.stack([s, t], axis=1)
+
+
+def ffd_weights(local, degrees) -> np.ndarray:
+    """Tensor-product Bernstein weights of each point, one per control point.
+
+    Parameters
+    ----------
+    local : array_like, shape (N, d)
+        Local coordinates (``(s, t, u)`` or ``(s, t)``).
+    degrees : sequence of int
+        ``(l, m, n)`` or ``(l, m)``.
+
+    Returns
+    -------
+    ndarray, shape (N, (l+1)(m+1)(n+1))
+        Weights in the C order of ``lattice.points``; rows sum to 1.
+
+    Examples
+    --------
+    >>> ffd_weights([[0.5, 0.5]], (1, 1)).tolist()
+    [[0.25, 0.25, 0.25, 0.25]]
+    """
+    local = as_array(local, "local", ndim=2)
+    if local.shape[1] != len(degrees):
+        raise ValueError(
+            f"`local` must have {len(degrees)} columns (one per degree), got {describe(local)}"
+        )
+    N = local.shape[0]
+    W = np.ones((N, 1))
+    for axis, deg in enumerate(degrees):
+        B = bernstein(deg, local[:, axis])
+        W = (W[:, :, None] * B[:, None, :]).reshape(N, -1)
+    return W
+
+
+def _deform(X, local, degrees, P, chunk):
+    inside = np.all((local >= 0.0) & (local <= 1.0), axis=1)
+    out = X.copy()
+    idx = np.flatnonzero(inside)
+    Pf = P.reshape(-1, P.shape[-1])
+    for start in range(0, idx.size, chunk):  # chunks bound the (N, 64) weight matrix
+        sel = idx[start:start + chunk]
+        out[sel] = ffd_weights(local[sel], degrees) @ Pf
+    return out
+
+
+def _check_control(control_points, lattice):
+    P = as_array(control_points, "control_points")
+    if P.shape != lattice.points.shape:
+        raise ValueError(
+            f"`control_points` must have the lattice's shape {lattice.points.shape}, "
+            f"got {describe(P)}"
+        )
+    return P
+
+
+def ffd(points, lattice: FFDLattice, control_points, *, chunk: int = 65536) -> np.ndarray:
+    """Deform points with a (moved) FFD lattice.
+
+    Parameters
+    ----------
+    points : array_like, shape (N, 3)
+        Points of the object (any representation: mesh vertices, samples, …).
+    lattice : FFDLattice
+        The undeformed lattice (from :func:`ffd_lattice`), which fixes ``(s, t, u)``.
+    control_points : array_like, shape (l+1, m+1, n+1, 3)
+        The moved control points ``P_ijk``.
+    chunk : int, optional
+        Points processed at a time (memory bound only).
+
+    Returns
+    -------
+    ndarray, shape (N, 3)
+        ``X_ffd`` for points inside the lattice; points outside it are returned
+        unchanged.
+
+    Raises
+    ------
+    ValueError
+        If the points are not 3D or ``control_points`` does not match the lattice.
+
+    References
+    ----------
+    Sederberg & Parry (1986), equation (1) of section 3.
+
+    Examples
+    --------
+    >>> lat = ffd_lattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], 2, 2, 2)
+    >>> P = lat.copy_points(); P[1, 1, 1] += [0, 0, 0.8]
+    >>> ffd([[0.5, 0.5, 0.5], [2.0, 0.0, 0.0]], lat, P).round(3).tolist()
+    [[0.5, 0.5, 0.6], [2.0, 0.0, 0.0]]
+    """
+    if not isinstance(lattice, FFDLattice) or lattice.dim != 3:
+        raise TypeError(f"`lattice` must be a 3D FFDLattice from ffd_lattice, got {describe(lattice)}")
+    X = as_points(points, "points", dim=3)
+    P = _check_control(control_points, lattice)
+    chunk = check_int(chunk, "chunk", low=1)
+    local = ffd_local_coords(X, lattice.origin, *lattice.axes)
+    return _deform(X, local, lattice.degrees, P, chunk)
+
+
+def ffd_2d(points, lattice: FFDLattice, control_points) -> np.ndarray:
+    """2D FFD: ``X_ffd = Σ_i Σ_j B_i^l(s) B_j^m(t) P_ij``; points outside unchanged.
+
+    Examples
+    --------
+    >>> lat = ffd_lattice_2d([0, 0], [1, 0], [0, 1], 1, 1)
+    >>> ffd_2d([[0.5, 0.5]], lat, 2 * lat.points).tolist()
+    [[1.0, 1.0]]
+    """
+    if not isinstance(lattice, FFDLattice) or lattice.dim != 2:
+        raise TypeError(f"`lattice` must be a 2D FFDLattice from ffd_lattice_2d, got {describe(lattice)}")
+    X = as_points(points, "points", dim=2)
+    P = _check_control(control_points, lattice)
+    local = ffd_local_coords_2d(X, lattice.origin, *lattice.axes)
+    return _deform(X, local, lattice.degrees, P, 65536)
