@@ -17,11 +17,17 @@ Display code is in :mod:`.widgets` (not imported here).
 
 from .ffd import (FFDLattice, bernstein, bernstein_derivative, ffd, ffd_2d, ffd_lattice,
                   ffd_lattice_2d, ffd_local_coords, ffd_local_coords_2d, ffd_weights)
+from .effd import (CompositeLattice, EFFDCoords, box_block, continuity_error,
+                   cylindrical_lattice, effd, effd_local_coords, move_control_point,
+                   newton_local_coords, tricubic, tricubic_jacobian)
 from .cage import (CageDeformer, box_cage, cage_deform, check_closed_cage,
                    mean_value_coordinates)
 
 __all__ = [
     "FFDLattice", "bernstein", "bernstein_derivative", "ffd", "ffd_2d", "ffd_lattice",
     "ffd_lattice_2d", "ffd_local_coords", "ffd_local_coords_2d", "ffd_weights",
+    "CompositeLattice", "EFFDCoords", "box_block", "continuity_error", "cylindrical_lattice",
+    "effd", "effd_local_coords", "move_control_point", "newton_local_coords", "tricubic",
+    "tricubic_jacobian",
     "CageDeformer", "box_cage", "cage_deform", "check_closed_cage", "mean_value_coordinates",
 ]
