@@ -22,6 +22,7 @@ from .effd import (CompositeLattice, EFFDCoords, box_block, continuity_error,
                    newton_local_coords, tricubic, tricubic_jacobian)
 from .cage import (CageDeformer, box_cage, cage_deform, check_closed_cage,
                    mean_value_coordinates)
+from .harmonic import HarmonicGrid, boundary_hat_values, harmonic_coordinates, harmonic_grid
 
 __all__ = [
     "FFDLattice", "bernstein", "bernstein_derivative", "ffd", "ffd_2d", "ffd_lattice",
@@ -30,4 +31,5 @@ __all__ = [
     "effd", "effd_local_coords", "move_control_point", "newton_local_coords", "tricubic",
     "tricubic_jacobian",
     "CageDeformer", "box_cage", "cage_deform", "check_closed_cage", "mean_value_coordinates",
+    "HarmonicGrid", "boundary_hat_values", "harmonic_coordinates", "harmonic_grid",
 ]

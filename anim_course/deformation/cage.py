@@ -33,7 +33,6 @@ import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.sparse as sp
 
 from .._checks import as_array, as_points, check_int, check_positive, describe
 
@@ -255,6 +254,8 @@ def _mvc_3d_chunk(X, V, F, tol, incidence):
 
 def _mvc_3d(X, V, F, tol, refine=True, chunk=2048):
     """Ju–Schaefer–Warren mean value coordinates for a closed triangle cage."""
+    import scipy.sparse as sp  # imported here: keeps `import` of the package fast
+
     N, M = X.shape[0], V.shape[0]
     Fn = F.shape[0]
     incidence = [sp.csr_matrix((np.ones(Fn), (np.arange(Fn), F[:, k])), shape=(Fn, M))

@@ -39,7 +39,6 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import ConvexHull
 
 from .._checks import as_array, as_points, check_int, check_positive, describe
 from .ffd import bernstein, bernstein_derivative, ffd_lattice
@@ -524,6 +523,8 @@ def effd_local_coords(points, blocks, *, tol: float = 1e-13, max_iter: int = 30,
     >>> c.uvw[0].round(6).tolist()
     [1.0, 0.5, 0.5]
     """
+    from scipy.spatial import ConvexHull  # imported here: keeps `import` of the package fast
+
     X = as_points(points, "points", dim=3, min_points=0)
     B = _as_blocks(blocks)
     margin = check_positive(margin, "margin", allow_zero=True)

@@ -25,10 +25,10 @@ References
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.special import comb
 
 from .._checks import as_array, as_points, check_int, describe
 
@@ -100,7 +100,7 @@ def bernstein(degree: int, s) -> np.ndarray:
     degree = check_int(degree, "degree", low=0)
     s = np.atleast_1d(np.asarray(s, dtype=float))
     i = np.arange(degree + 1)
-    c = comb(degree, i)
+    c = np.array([math.comb(degree, k) for k in range(degree + 1)], dtype=float)
     # B_i^l(s) = C(l,i) (1-s)^(l-i) s^i  (lecture: trivariate Bernstein sum of FFD)
     return c * (1.0 - s[:, None]) ** (degree - i) * s[:, None] ** i
 
