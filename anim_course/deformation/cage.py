@@ -196,10 +196,11 @@ def _mvc_3d_chunk(X, V, F, tol, incidence):
         theta = []
         for i in range(3):
             p, q = U[(i + 1) % 3], U[(i - 1) % 3]
-            # theta_i = 2 arcsin(l_i / 2), l_i = |u_{i+1} - u_{i-1}|, as 2 atan2(l_i, |u_{i+1} + u_{i-1}|)
-            lm = np.sqrt((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 + (p[2] - q[2]) ** 2)
-            lp = np.sqrt((p[0] + q[0]) ** 2 + (p[1] + q[1]) ** 2 + (p[2] + q[2]) ** 2)
-            theta.append(2.0 * np.arctan2(lm, lp))
+            # theta_i = 2 arcsin(l_i / 2), l_i = |u_{i+1} - u_{i-1}|: the angle between u_{i+1}
+            # and u_{i-1}, evaluated as atan2(|u_{i+1} x u_{i-1}|, u_{i+1} . u_{i-1}) with
+            # |u_{i+1} x u_{i-1}| = |a_{i+1}|; accurate also for theta_i near pi (x by an edge)
+            dot = p[0] * q[0] + p[1] * q[1] + p[2] * q[2]
+            theta.append(np.arctan2(na[(i + 1) % 3], dot))
         h = 0.5 * (theta[0] + theta[1] + theta[2])                # h = (sum theta_i) / 2
         # c_i = cos(phi_i) from the plane normals (not the spherical-trigonometry form, and
         # s_i = det / (|a_i| |a_{i-1}|) instead of sqrt(1 - c_i^2), which loses all

@@ -99,10 +99,25 @@ def bernstein(degree: int, s) -> np.ndarray:
     """
     degree = check_int(degree, "degree", low=0)
     s = np.atleast_1d(np.asarray(s, dtype=float))
-    i = np.arange(degree + 1)
-    c = np.array([math.comb(degree, k) for k in range(degree + 1)], dtype=float)
+    return _bernstein_rows(degree, s).T
+
+
+def _bernstein_rows(degree, s):
+    """``B[i] = C(l, i) (1-s)^(l-i) s^i`` as rows, shape (l+1, n), by repeated products."""
     # B_i^l(s) = C(l,i) (1-s)^(l-i) s^i  (lecture: trivariate Bernstein sum of FFD)
-    return c * (1.0 - s[:, None]) ** (degree - i) * s[:, None] ** i
+    out = np.empty((degree + 1, s.shape[0]))
+    out[0] = 1.0
+    for i in range(1, degree + 1):          # s^i
+        np.multiply(out[i - 1], s, out=out[i])
+    a = 1.0 - s
+    apow = np.ones_like(s)
+    for i in range(degree, -1, -1):         # times C(l,i) (1-s)^(l-i)
+        out[i] *= apow
+        if math.comb(degree, i) != 1:
+            out[i] *= math.comb(degree, i)
+        if i:
+            apow = apow * a
+    return out
 
 
 def bernstein_derivative(degree: int, s) -> np.ndarray:
@@ -282,22 +297,32 @@ def ffd_weights(local, degrees) -> np.ndarray:
         raise ValueError(
             f"`local` must have {len(degrees)} columns (one per degree), got {describe(local)}"
         )
+    return _weights_rows(local, degrees).T
+
+
+def _weights_rows(local, degrees):
+    """Weights as rows, shape (K, N): B_i(s) B_j(t) B_k(u) in the C order of (i, j, k)."""
     N = local.shape[0]
-    W = np.ones((N, 1))
+    W = np.ones((1, N))
     for axis, deg in enumerate(degrees):
-        B = bernstein(deg, local[:, axis])
-        W = (W[:, :, None] * B[:, None, :]).reshape(N, -1)
+        B = _bernstein_rows(deg, local[:, axis])
+        W = (W[:, None, :] * B[None, :, :]).reshape(-1, N)
     return W
 
 
-def _deform(X, local, degrees, P, chunk):
-    inside = np.all((local >= 0.0) & (local <= 1.0), axis=1)
+def _deform(X, local_fn, degrees, P, chunk):
+    """Bernstein sum for the points inside the lattice, chunk by chunk (cache-sized)."""
     out = X.copy()
-    idx = np.flatnonzero(inside)
-    Pf = P.reshape(-1, P.shape[-1])
-    for start in range(0, idx.size, chunk):  # chunks bound the (N, 64) weight matrix
-        sel = idx[start:start + chunk]
-        out[sel] = ffd_weights(local[sel], degrees) @ Pf
+    PT = P.reshape(-1, P.shape[-1]).T                 # (d, K)
+    for start in range(0, X.shape[0], chunk):         # chunks keep the (K, chunk) weights in cache
+        Xc = X[start:start + chunk]
+        local = local_fn(Xc)
+        inside = np.all((local >= 0.0) & (local <= 1.0), axis=1)
+        if inside.all():
+            out[start:start + chunk] = (PT @ _weights_rows(local, degrees)).T
+        elif inside.any():
+            sel = np.flatnonzero(inside)
+            out[start + sel] = (PT @ _weights_rows(local[sel], degrees)).T
     return out
 
 
@@ -311,7 +336,7 @@ def _check_control(control_points, lattice):
     return P
 
 
-def ffd(points, lattice: FFDLattice, control_points, *, chunk: int = 65536) -> np.ndarray:
+def ffd(points, lattice: FFDLattice, control_points, *, chunk: int = 4096) -> np.ndarray:
     """Deform points with a (moved) FFD lattice.
 
     Parameters
@@ -323,7 +348,7 @@ def ffd(points, lattice: FFDLattice, control_points, *, chunk: int = 65536) -> n
     control_points : array_like, shape (l+1, m+1, n+1, 3)
         The moved control points ``P_ijk``.
     chunk : int, optional
-        Points processed at a time (memory bound only).
+        Points processed at a time (a few thousand keep the weights in cache).
 
     Returns
     -------
@@ -352,8 +377,13 @@ def ffd(points, lattice: FFDLattice, control_points, *, chunk: int = 65536) -> n
     X = as_points(points, "points", dim=3)
     P = _check_control(control_points, lattice)
     chunk = check_int(chunk, "chunk", low=1)
-    local = ffd_local_coords(X, lattice.origin, *lattice.axes)
-    return _deform(X, local, lattice.degrees, P, chunk)
+    S, T, U = lattice.axes
+    TxU, SxU, SxT = np.cross(T, U), np.cross(S, U), np.cross(S, T)
+    # the cross-product formulas of ffd_local_coords as one 3x3 matrix: columns
+    # (T x U)/((T x U).S), (S x U)/((S x U).T), (S x T)/((S x T).U)
+    Minv = np.stack([TxU / (TxU @ S), SxU / (SxU @ T), SxT / (SxT @ U)], axis=1)
+    X0 = lattice.origin
+    return _deform(X, lambda Xc: (Xc - X0) @ Minv, lattice.degrees, P, chunk)
 
 
 def ffd_2d(points, lattice: FFDLattice, control_points) -> np.ndarray:
@@ -369,5 +399,5 @@ def ffd_2d(points, lattice: FFDLattice, control_points) -> np.ndarray:
         raise TypeError(f"`lattice` must be a 2D FFDLattice from ffd_lattice_2d, got {describe(lattice)}")
     X = as_points(points, "points", dim=2)
     P = _check_control(control_points, lattice)
-    local = ffd_local_coords_2d(X, lattice.origin, *lattice.axes)
-    return _deform(X, local, lattice.degrees, P, 65536)
+    X0, S, T = lattice.origin, *lattice.axes
+    return _deform(X, lambda Xc: ffd_local_coords_2d(Xc, X0, S, T), lattice.degrees, P, 4096)

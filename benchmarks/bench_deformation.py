@@ -1,0 +1,130 @@
+"""Timing of the deformation hot paths, each against a straightforward baseline.
+
+* FFD of 100,000 points with a 4×4×4 lattice (l = m = n = 3), target < 50 ms; baseline:
+  the textbook triple sum over i, j, k (64 passes over the points, binomials per term).
+* 3D mean value coordinates of 10,000 points against a 100-face cage, target < 0.5 s;
+  baseline: Ju–Schaefer–Warren's pseudocode face by face (a loop over the 100 triangles,
+  each vectorised over the points, arcsin and sqrt(1 − c²) as written in the paper).
+* EFFD local coordinates of 10,000 points in a cylindrical lattice of 8 blocks, target
+  < 1 s; baseline: Newton in every block for every point (no convex-hull search).
+
+Run ``python benchmarks/bench_deformation.py`` or ``python benchmarks/run.py deformation``.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+import sys
+
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from benchmarks.harness import Case, main  # noqa: E402
+from anim_course.deformation import (cylindrical_lattice, effd_local_coords, ffd,  # noqa: E402
+                                     ffd_lattice, ffd_local_coords, mean_value_coordinates,
+                                     newton_local_coords, tricubic)
+from anim_course.deformation.shapes import uv_sphere_cage  # noqa: E402
+
+rng = np.random.default_rng(0)
+
+# --- FFD -------------------------------------------------------------------------------
+LAT = ffd_lattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], 3, 3, 3)
+P_MOVED = LAT.points + 0.1 * rng.normal(size=LAT.points.shape)
+X_FFD = rng.uniform(0, 1, (100_000, 3))
+
+
+def ffd_textbook():
+    stu = ffd_local_coords(X_FFD, LAT.origin, *LAT.axes)
+    s, t, u = stu.T
+    l, m, n = LAT.degrees
+    out = np.zeros_like(X_FFD)
+    for i in range(l + 1):
+        for j in range(m + 1):
+            for k in range(n + 1):
+                w = (math.comb(l, i) * (1 - s) ** (l - i) * s**i
+                     * math.comb(m, j) * (1 - t) ** (m - j) * t**j
+                     * math.comb(n, k) * (1 - u) ** (n - k) * u**k)
+                out += w[:, None] * P_MOVED[i, j, k]
+    return out
+
+
+# --- 3D MVC ----------------------------------------------------------------------------
+CAGE_V, CAGE_F = uv_sphere_cage(10, 6)          # 52 vertices, 100 triangles
+assert CAGE_F.shape[0] == 100
+X_MVC = rng.normal(size=(10_000, 3))
+X_MVC *= (0.9 * rng.uniform(0, 1, 10_000) ** (1 / 3) / np.linalg.norm(X_MVC, axis=1))[:, None]
+
+
+def mvc_per_face():
+    d = np.linalg.norm(CAGE_V[None] - X_MVC[:, None], axis=2)
+    u = (CAGE_V[None] - X_MVC[:, None]) / d[..., None]
+    W = np.zeros((X_MVC.shape[0], CAGE_V.shape[0]))
+    for f in CAGE_F:                             # JSW pseudocode, one triangle at a time
+        uu, dd = u[:, f], d[:, f]
+        theta = np.stack([2 * np.arcsin(np.linalg.norm(uu[:, (i + 1) % 3] - uu[:, (i - 1) % 3], axis=1) / 2)
+                          for i in range(3)], axis=1)
+        h = theta.sum(axis=1) / 2
+        c = np.stack([2 * np.sin(h) * np.sin(h - theta[:, i])
+                      / (np.sin(theta[:, (i + 1) % 3]) * np.sin(theta[:, (i - 1) % 3])) - 1
+                      for i in range(3)], axis=1)
+        det = np.einsum("nk,nk->n", uu[:, 0], np.cross(uu[:, 1], uu[:, 2]))
+        s = np.sign(det)[:, None] * np.sqrt(np.clip(1 - c**2, 0, None))
+        for i in range(3):
+            W[:, f[i]] += ((theta[:, i] - c[:, (i + 1) % 3] * theta[:, (i - 1) % 3]
+                            - c[:, (i - 1) % 3] * theta[:, (i + 1) % 3])
+                           / (dd[:, i] * np.sin(theta[:, (i + 1) % 3]) * s[:, (i - 1) % 3]))
+    return W / W.sum(axis=1, keepdims=True)
+
+
+# --- EFFD ------------------------------------------------------------------------------
+CYL = cylindrical_lattice(4, 2)
+BLOCKS = CYL.blocks()
+_b = rng.integers(0, BLOCKS.shape[0], 10_000)
+_uvw = rng.uniform(0.01, 0.99, (10_000, 3))
+X_EFFD = np.empty((10_000, 3))
+for _k in range(BLOCKS.shape[0]):
+    X_EFFD[_b == _k] = tricubic(_uvw[_b == _k], BLOCKS[_k])
+
+
+def effd_every_block():
+    block = np.full(X_EFFD.shape[0], -1)
+    uvw = np.full((X_EFFD.shape[0], 3), np.nan)
+    for b in range(BLOCKS.shape[0]):
+        sol, ok, _, _ = newton_local_coords(X_EFFD, BLOCKS[b])
+        acc = ok & np.all((sol >= 0) & (sol <= 1), axis=1) & (block < 0)
+        block[acc], uvw[acc] = b, sol[acc]
+    return block, uvw
+
+
+def _check():
+    assert np.allclose(ffd(X_FFD[:1000], LAT, P_MOVED), ffd_textbook()[:1000], atol=1e-12)
+    W = mean_value_coordinates(X_MVC, CAGE_V, CAGE_F)
+    assert np.allclose(W @ CAGE_V, X_MVC, atol=1e-10)
+    assert np.allclose(W[:200], mvc_per_face()[:200], atol=1e-8)
+    c = effd_local_coords(X_EFFD, CYL)
+    assert c.converged.all() and np.allclose(c.uvw, _uvw, atol=1e-10)
+
+
+CASES = [
+    Case("FFD 100k points, 4x4x4 lattice: textbook triple sum", ffd_textbook, repeat=3),
+    Case("FFD 100k points, 4x4x4 lattice: ffd()", lambda: ffd(X_FFD, LAT, P_MOVED),
+         baseline="FFD 100k points, 4x4x4 lattice: textbook triple sum", target_ms=50),
+    Case("3D MVC 10k points x 100-face cage: per-face loop", mvc_per_face, repeat=3),
+    Case("3D MVC 10k points x 100-face cage: mean_value_coordinates()",
+         lambda: mean_value_coordinates(X_MVC, CAGE_V, CAGE_F),
+         baseline="3D MVC 10k points x 100-face cage: per-face loop", target_ms=500, repeat=3),
+    Case("EFFD local coords 10k points, 8 blocks: Newton in every block", effd_every_block,
+         repeat=3),
+    Case("EFFD local coords 10k points, 8 blocks: effd_local_coords()",
+         lambda: effd_local_coords(X_EFFD, CYL),
+         baseline="EFFD local coords 10k points, 8 blocks: Newton in every block",
+         target_ms=1000, repeat=3),
+]
+
+if __name__ == "__main__":
+    _check()
+    main(CASES, "deformation")
