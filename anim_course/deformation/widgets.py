@@ -1,0 +1,519 @@
+"""Interactive panels and static figures for the deformation notebook (06_deformation).
+
+The only module of :mod:`anim_course.deformation` that imports matplotlib, ipywidgets
+and pyvista. Each explorer has a static counterpart (a matplotlib figure of a preset
+state, or an animation) so that the point is visible without a kernel.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib import colors as mcolors
+from matplotlib.figure import Figure
+
+from .. import ui
+from .cage import CageDeformer, box_cage, mean_value_coordinates
+from .effd import (continuity_error, cylindrical_lattice, effd, effd_local_coords,
+                   move_control_point, newton_local_coords, tricubic)
+from .ffd import ffd, ffd_2d, ffd_lattice, ffd_lattice_2d
+from .harmonic import harmonic_grid, points_in_polygon
+from .shapes import U_CAGE, cylinder_mesh, grid_lines_2d, icosphere, star_outline, u_shape_outline
+
+__all__ = [
+    "draw_lattice_2d",
+    "ffd2d_figure",
+    "ffd2d_explorer",
+    "ffd2d_animation",
+    "ffd3d_explorer",
+    "effd_newton_figure",
+    "effd3d_explorer",
+    "effd_top_view_figure",
+    "cage2d_explorer",
+    "cage2d_figure",
+    "weight_maps_figure",
+    "cage3d_explorer",
+]
+
+LATTICE_COLOUR = "#1f77b4"
+MOVED_COLOUR = "#d62728"
+SHAPE_COLOUR = "#2ca02c"
+
+
+def _figure(nrows=1, ncols=1, figsize=(6, 4), **kw):
+    import matplotlib
+
+    with matplotlib.rc_context(ui.STYLE):
+        fig = Figure(figsize=figsize, layout="constrained")
+        axes = fig.subplots(nrows, ncols, **kw)
+    for ax in np.atleast_1d(axes).ravel():
+        ax.grid(False)
+    return fig, axes
+
+
+# ---------------------------------------------------------------------------------------
+# FFD in 2D
+# ---------------------------------------------------------------------------------------
+
+
+def draw_lattice_2d(ax, P, *, colour=LATTICE_COLOUR, alpha=1.0, style="-", lw=1.0,
+                    markers=True):
+    """Draw a 2D lattice ``P`` of shape (l+1, m+1, 2); returns the artists (to update)."""
+    lines = []
+    for i in range(P.shape[0]):
+        lines += ax.plot(P[i, :, 0], P[i, :, 1], style, color=colour, alpha=alpha, lw=lw)
+    for j in range(P.shape[1]):
+        lines += ax.plot(P[:, j, 0], P[:, j, 1], style, color=colour, alpha=alpha, lw=lw)
+    pts = None
+    if markers:
+        pts, = ax.plot(P[..., 0].ravel(), P[..., 1].ravel(), "o", color=colour, ms=4, alpha=alpha)
+    return lines, pts
+
+
+def _set_lattice_2d(artists, P):
+    lines, pts = artists
+    n = P.shape[0]
+    for i in range(P.shape[0]):
+        lines[i].set_data(P[i, :, 0], P[i, :, 1])
+    for j in range(P.shape[1]):
+        lines[n + j].set_data(P[:, j, 0], P[:, j, 1])
+    if pts is not None:
+        pts.set_data(P[..., 0].ravel(), P[..., 1].ravel())
+
+
+def _ffd2d_setup(l=3, m=3):
+    lat = ffd_lattice_2d([-1.2, -1.2], [2.4, 0.0], [0.0, 2.4], l, m)
+    shape = star_outline(240)
+    grid = grid_lines_2d([-1.2, -1.2], [1.2, 1.2], 9, 60)
+    return lat, shape, grid
+
+
+def _draw_ffd2d(ax, lat, shape, grid, P, sel=None):
+    ax.set_aspect("equal")
+    ax.set_xlim(-2.0, 2.0)
+    ax.set_ylim(-2.0, 2.0)
+    draw_lattice_2d(ax, lat.points, colour="0.6", style="--", lw=0.7, markers=False)
+    g = ffd_2d(grid.reshape(-1, 2), lat, P).reshape(grid.shape)
+    glines = [ax.plot(gl[:, 0], gl[:, 1], color="0.8", lw=0.6)[0] for gl in g]
+    lat_art = draw_lattice_2d(ax, P)
+    s = ffd_2d(shape, lat, P)
+    shp, = ax.fill(s[:, 0], s[:, 1], color=SHAPE_COLOUR, alpha=0.5, lw=1.5, ec=SHAPE_COLOUR)
+    mark, = ax.plot([], [], "o", color=MOVED_COLOUR, ms=9)
+    if sel is not None:
+        mark.set_data([P[sel][0]], [P[sel][1]])
+    return {"grid": glines, "lattice": lat_art, "shape": shp, "mark": mark}
+
+
+def ffd2d_figure(moves=(((2, 3), (0.6, 0.5)), ((1, 0), (-0.3, -0.4))), l=3, m=3):
+    """Static FFD figure: the undeformed (dashed) and moved lattice, a star, the space grid.
+
+    ``moves`` lists ``((i, j), (dx, dy))`` control-point displacements.
+    """
+    lat, shape, grid = _ffd2d_setup(l, m)
+    P = lat.copy_points()
+    for (i, j), d in moves:
+        P[i, j] += d
+    fig, axes = _figure(1, 2, figsize=(9, 4.3))
+    _draw_ffd2d(axes[0], lat, shape, grid, lat.points)
+    axes[0].set_title("undeformed lattice")
+    _draw_ffd2d(axes[1], lat, shape, grid, P, sel=moves[0][0] if moves else None)
+    axes[1].set_title("control points moved: space and shape follow")
+    return fig
+
+
+def ffd2d_explorer(l: int = 3, m: int = 3):
+    """Move one control point ``P_ij`` of a 2D FFD lattice with sliders."""
+    lat, shape, grid = _ffd2d_setup(l, m)
+    panel, ax = ui.figure_panel(figsize=(5.2, 5.0))
+    ax.grid(False)
+    art = _draw_ffd2d(ax, lat, shape, grid, lat.points)
+    ax.set_title("2D FFD: move control point P_ij")
+
+    def update(i, j, dx, dy):
+        P = lat.copy_points()
+        P[i, j] += [dx, dy]
+        g = ffd_2d(grid.reshape(-1, 2), lat, P).reshape(grid.shape)
+        for line, gl in zip(art["grid"], g):
+            line.set_data(gl[:, 0], gl[:, 1])
+        _set_lattice_2d(art["lattice"], P)
+        s = ffd_2d(shape, lat, P)
+        art["shape"].set_xy(s)
+        art["mark"].set_data([P[i, j, 0]], [P[i, j, 1]])
+        moved = np.linalg.norm(s - shape, axis=1)
+        return {"P_ij": f"({i}, {j})", "max shape displacement": float(moved.max()),
+                "|ΔP|": float(np.hypot(dx, dy))}
+
+    controls = {
+        "i": ui.int_slider("i", 0, l, 2), "j": ui.int_slider("j", 0, m, 3),
+        "dx": ui.slider("Δx", -1.0, 1.0, 0.05, 0.6), "dy": ui.slider("Δy", -1.0, 1.0, 0.05, 0.5),
+    }
+    return ui.Explorer(update, controls, panel)
+
+
+def ffd2d_animation(n_frames: int = 24):
+    """Kernel-free animation: the top row of a 2D lattice sways, the star bends with it."""
+    lat, shape, grid = _ffd2d_setup(3, 3)
+    fig, ax = _figure(figsize=(3.6, 3.6))
+    art = _draw_ffd2d(ax, lat, shape, grid, lat.points)
+    ax.set_title("FFD: sway the top row of control points", fontsize=9)
+
+    def frame(k):
+        P = lat.copy_points()
+        a = 0.8 * np.sin(2 * np.pi * k / n_frames)
+        P[:, 3, 0] += a
+        P[:, 2, 0] += 0.4 * a
+        g = ffd_2d(grid.reshape(-1, 2), lat, P).reshape(grid.shape)
+        for line, gl in zip(art["grid"], g):
+            line.set_data(gl[:, 0], gl[:, 1])
+        _set_lattice_2d(art["lattice"], P)
+        art["shape"].set_xy(ffd_2d(shape, lat, P))
+
+    return ui.animation_html(fig, frame, n_frames, interval=80, dpi=60)
+
+
+# ---------------------------------------------------------------------------------------
+# PyVista helpers
+# ---------------------------------------------------------------------------------------
+
+
+def _lattice_polydata(C, periodic=(False, False, False)):
+    """Lines along the three axes of a lattice of control points (shape (A, B, C, 3))."""
+    import pyvista as pv
+
+    shape = C.shape[:3]
+    ids = np.arange(np.prod(shape)).reshape(shape)
+    cells = []
+    for axis in range(3):
+        moved = np.moveaxis(ids, axis, -1).reshape(-1, shape[axis])
+        if periodic[axis]:
+            moved = np.c_[moved, moved[:, :1]]
+        for row in moved:
+            cells.append(np.r_[len(row), row])
+    poly = pv.PolyData(C.reshape(-1, 3).copy())
+    poly.lines = np.concatenate(cells)
+    return poly
+
+
+def _mesh(V, F):
+    import pyvista as pv
+
+    return pv.PolyData(V.copy(), np.c_[np.full(len(F), 3), F].ravel())
+
+
+def _camera(panel, position=(3.2, -3.6, 2.6), focal=(0.5, 0.5, 0.5)):
+    panel.plotter.camera_position = [position, focal, (0, 0, 1)]
+
+
+# ---------------------------------------------------------------------------------------
+# FFD in 3D
+# ---------------------------------------------------------------------------------------
+
+
+def ffd3d_explorer(subdivisions: int = 3):
+    """FFD of a subdivided sphere in a 4×4×4 lattice; sliders move one control point."""
+    lat = ffd_lattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], 3, 3, 3)
+    V, F = icosphere(subdivisions, radius=0.38)
+    V = V * [1.0, 1.0, 1.25] + 0.5
+    panel = ui.PyVistaPanel(window_size=(520, 420))
+    mesh = _mesh(V, F)
+    grid = _lattice_polydata(lat.points)
+    panel.plotter.add_mesh(mesh, color="#8fd19e", smooth_shading=True)
+    panel.plotter.add_mesh(grid, color=LATTICE_COLOUR, line_width=1.5)
+    cps = _point_cloud(grid.points)
+    panel.plotter.add_mesh(cps, color=LATTICE_COLOUR, point_size=7, render_points_as_spheres=True)
+    sel = _point_cloud(grid.points[:1])
+    panel.plotter.add_mesh(sel, color=MOVED_COLOUR, point_size=16, render_points_as_spheres=True)
+    _camera(panel)
+
+    def update(i, j, k, dx, dy, dz):
+        P = lat.copy_points()
+        P[i, j, k] += [dx, dy, dz]
+        mesh.points = ffd(V, lat, P)
+        grid.points = P.reshape(-1, 3)
+        cps.points = P.reshape(-1, 3)
+        sel.points = P[i, j, k][None]
+        return {"P_ijk": f"({i}, {j}, {k})",
+                "max vertex displacement": float(np.linalg.norm(mesh.points - V, axis=1).max())}
+
+    controls = {
+        "i": ui.int_slider("i", 0, 3, 2), "j": ui.int_slider("j", 0, 3, 1),
+        "k": ui.int_slider("k", 0, 3, 3),
+        "dx": ui.slider("Δx", -0.8, 0.8, 0.05, 0.3), "dy": ui.slider("Δy", -0.8, 0.8, 0.05, -0.3),
+        "dz": ui.slider("Δz", -0.8, 0.8, 0.05, 0.8),
+    }
+    return ui.Explorer(update, controls, panel)
+
+
+def _point_cloud(P):
+    import pyvista as pv
+
+    return pv.PolyData(np.asarray(P, float).copy())
+
+
+# ---------------------------------------------------------------------------------------
+# EFFD
+# ---------------------------------------------------------------------------------------
+
+
+def effd_newton_figure(lattice=None, block: int = 0, target_uvw=(0.9, 0.85, 0.6)):
+    """Newton's iterations for one point: the path of Q(ξ_k) and the residual per step."""
+    lattice = lattice or cylindrical_lattice(4, 2)
+    B = lattice.blocks()[block]
+    X = tricubic(np.atleast_2d(target_uvw), B)
+    uvw, ok, it, res, (iterates, residuals) = newton_local_coords(X, B, history=True)
+    path = tricubic(iterates[:, 0], B)
+    fig, axes = _figure(1, 2, figsize=(9.2, 4.0))
+    ax = axes[0]
+    _draw_cylinder_top(ax, lattice)
+    ax.plot(path[:, 0], path[:, 1], "-o", color=MOVED_COLOUR, ms=4, label="Q(ξ_k), k = 0, 1, …")
+    ax.plot(*X[0, :2], "*", color="k", ms=12, label="target point Q")
+    ax.annotate("start (0.5, 0.5, 0.5)", path[0, :2], xytext=(10, -18), textcoords="offset points",
+                fontsize=8)
+    ax.legend(loc="lower left", fontsize=8)
+    lo, hi = B[..., :2].reshape(-1, 2).min(axis=0), B[..., :2].reshape(-1, 2).max(axis=0)
+    pad = 0.15 * (hi - lo).max()
+    ax.set_xlim(lo[0] - pad, hi[0] + pad)
+    ax.set_ylim(lo[1] - 2.5 * pad, hi[1] + pad)
+    ax.set_title(f"Newton path in block {block} (top view)")
+    r = residuals[:, 0]
+    r = r[np.isfinite(r)]
+    axes[1].semilogy(np.arange(len(r)), np.maximum(r, 1e-17), "-o", color=MOVED_COLOUR)
+    axes[1].set_xlabel("Newton iteration k")
+    axes[1].set_ylabel("|Q(u,v,w) − Q|")
+    axes[1].set_title(f"converged: {bool(ok[0])} in {int(it[0])} iterations")
+    return fig, {"iterates": iterates[:, 0], "residuals": r, "converged": bool(ok[0]),
+                 "iterations": int(it[0]), "uvw": uvw[0]}
+
+
+def _draw_cylinder_top(ax, lattice, C=None):
+    C = lattice.control_points if C is None else C
+    top = C[:, :, 0]                                   # bottom layer of control points
+    for r in range(top.shape[1]):
+        ring = np.vstack([top[:, r], top[:1, r]])
+        ax.plot(ring[:, 0], ring[:, 1], color=LATTICE_COLOUR, lw=0.8, alpha=0.7)
+    for a in range(top.shape[0]):
+        ax.plot(top[a, :, 0], top[a, :, 1], color=LATTICE_COLOUR, lw=0.8,
+                alpha=0.9 if a % 3 == 0 else 0.4)
+    ax.plot(top[..., 0].ravel(), top[..., 1].ravel(), "o", color=LATTICE_COLOUR, ms=3)
+    ax.set_aspect("equal")
+
+
+def effd_top_view_figure(n_sectors: int = 4, n_layers: int = 2, index=(1, 3, 3),
+                         delta=(0.35, 0.55, 0.0)):
+    """Top view of a cylindrical EFFD lattice: C¹ kept (left) vs only the point moved (right).
+
+    Two rings of points (radius 0.55 and 0.95, at the height of the moved control point)
+    are deformed; without the continuity rule the outer ring gets a corner at the joint
+    between two blocks.
+    """
+    lat = cylindrical_lattice(n_sectors, n_layers)
+    zc = float(lat.control_points[0, 0, index[2], 2])
+    t = np.linspace(0, 2 * np.pi, 720, endpoint=False)
+    rings = [np.c_[r * np.cos(t), r * np.sin(t), np.full(t.size, zc)] for r in (0.55, 0.95)]
+    pts = np.vstack(rings)
+    coords = effd_local_coords(pts, lat)
+    fig, axes = _figure(1, 2, figsize=(9, 4.3))
+    for ax, keep in zip(axes, (True, False)):
+        C = move_control_point(lat, lat.control_points, index, delta, keep_continuity=keep)
+        Y = effd(pts, lat, C, coords=coords).reshape(2, -1, 3)
+        top = C[:, :, index[2]]
+        for r in range(top.shape[1]):
+            loop = np.vstack([top[:, r], top[:1, r]])
+            ax.plot(loop[:, 0], loop[:, 1], color=LATTICE_COLOUR, lw=0.8, alpha=0.6)
+        for a in range(top.shape[0]):
+            ax.plot(top[a, :, 0], top[a, :, 1], color=LATTICE_COLOUR, lw=0.8 if a % 3 == 0 else 0.4,
+                    alpha=0.8 if a % 3 == 0 else 0.4)
+        ax.plot(top[..., 0].ravel(), top[..., 1].ravel(), "o", color=LATTICE_COLOUR, ms=3)
+        ax.plot(*top[index[0], index[1], :2], "o", color=MOVED_COLOUR, ms=8)
+        for ring in Y:
+            loop = np.vstack([ring, ring[:1]])
+            ax.plot(loop[:, 0], loop[:, 1], color=SHAPE_COLOUR, lw=2)
+        ax.set_aspect("equal")
+        err = continuity_error(lat, C)
+        ax.set_title(("C¹ kept: the mirror handle moves too" if keep else "only one point moved")
+                     + f"\ncontinuity error = {err:.2g}")
+    return fig
+
+
+def effd3d_explorer(n_sectors: int = 4, n_layers: int = 2):
+    """EFFD of a tube in a cylindrical composite lattice; sliders move a control point."""
+    lat = cylindrical_lattice(n_sectors, n_layers)
+    V, F = cylinder_mesh(n_theta=48, n_z=24)
+    coords = effd_local_coords(V, lat)          # once: they depend on the undeformed lattice
+    panel = ui.PyVistaPanel(window_size=(520, 420))
+    mesh = _mesh(V, F)
+    grid = _lattice_polydata(lat.control_points, lat.periodic)
+    panel.plotter.add_mesh(mesh, color="#8fd19e", smooth_shading=True)
+    panel.plotter.add_mesh(grid, color=LATTICE_COLOUR, line_width=1.2, opacity=0.7)
+    sel = _point_cloud(lat.control_points[0, 3, 3][None])
+    panel.plotter.add_mesh(sel, color=MOVED_COLOUR, point_size=16, render_points_as_spheres=True)
+    _camera(panel, position=(3.5, -4.5, 3.8), focal=(0, 0, 1.0))
+    A, R, Z = lat.control_points.shape[:3]
+
+    def update(a, r, z, push, dz, keep_c1):
+        C0 = lat.control_points
+        radial = np.r_[C0[a, r, z, :2] / np.linalg.norm(C0[a, r, z, :2]), 0.0]
+        C = move_control_point(lat, C0, (a, r, z), push * radial + [0, 0, dz],
+                               keep_continuity=keep_c1)
+        mesh.points = effd(V, lat, C, coords=coords, warn=False)
+        grid.points = C.reshape(-1, 3)
+        sel.points = C[a, r, z][None]
+        return {"continuity error": continuity_error(lat, C),
+                "Newton": coords.status,
+                "warning": None if coords.converged.all() else "Newton did not converge for some points"}
+
+    controls = {
+        "a": ui.int_slider("angle index a", 0, A - 1, 1), "r": ui.int_slider("radial r", 0, R - 1, 2),
+        "z": ui.int_slider("height z", 0, Z - 1, 3),
+        "push": ui.slider("radial push", -0.6, 1.0, 0.05, 0.8),
+        "dz": ui.slider("Δz", -0.6, 0.6, 0.05, 0.0),
+        "keep_c1": ui.toggle("keep C¹ between blocks", True),
+    }
+    return ui.Explorer(update, controls, panel)
+
+
+# ---------------------------------------------------------------------------------------
+# Cage 2D: MVC vs harmonic coordinates
+# ---------------------------------------------------------------------------------------
+
+
+def _cage2d_setup(resolution=64):
+    shape = u_shape_outline()
+    cage = U_CAGE.copy()
+    mvc = CageDeformer.build(shape, cage)
+    harm = CageDeformer.build(shape, cage, method="harmonic", resolution=resolution)
+    return shape, cage, mvc, harm
+
+
+def _draw_cage2d(ax, cage, shape, new_cage, Y, vertex, title):
+    ax.set_aspect("equal")
+    ax.set_xlim(-1.0, 4.6)
+    ax.set_ylim(-0.7, 4.2)
+    loop = np.vstack([cage, cage[:1]])
+    ax.plot(loop[:, 0], loop[:, 1], "--", color="0.6", lw=0.8)
+    ax.fill(shape[:, 0], shape[:, 1], color="0.85", lw=0)
+    nl = np.vstack([new_cage, new_cage[:1]])
+    cage_line, = ax.plot(nl[:, 0], nl[:, 1], "-o", color=LATTICE_COLOUR, ms=4)
+    shp, = ax.fill(Y[:, 0], Y[:, 1], color=SHAPE_COLOUR, alpha=0.55, ec=SHAPE_COLOUR)
+    mark, = ax.plot([new_cage[vertex, 0]], [new_cage[vertex, 1]], "o", color=MOVED_COLOUR, ms=9)
+    ax.set_title(title)
+    return cage_line, shp, mark
+
+
+def cage2d_figure(vertex: int = 3, delta=(1.2, 0.6), resolution: int = 64):
+    """Static side-by-side: the same cage edit propagated by MVC and by harmonic coordinates."""
+    shape, cage, mvc, harm = _cage2d_setup(resolution)
+    new = cage.copy()
+    new[vertex] += delta
+    fig, axes = _figure(1, 2, figsize=(9.5, 4.2))
+    for ax, d, name in zip(axes, (mvc, harm), ("mean value coordinates", "harmonic coordinates")):
+        Y = d.deform(new)
+        back = _backward_motion(d.deform(cage), Y, delta)
+        _draw_cage2d(ax, cage, shape, new, Y, vertex,
+                     f"{name}: min weight {d.weights[:, vertex].min():+.3f}\n"
+                     f"largest motion against the edit: {back:.3f}")
+    return fig
+
+
+def _backward_motion(X, Y, delta):
+    """How far any point moved from X to Y against the edit direction (0 if none did)."""
+    n = np.asarray(delta, float)
+    norm = np.linalg.norm(n)
+    if norm == 0:
+        return 0.0
+    return float(max(0.0, -np.min((Y - X) @ (n / norm))))
+
+
+def cage2d_explorer(resolution: int = 64):
+    """Move one vertex of a concave (U-shaped) cage; MVC and harmonic side by side."""
+    shape, cage, mvc, harm = _cage2d_setup(resolution)
+    rest = [mvc.deform(cage), harm.deform(cage)]
+    panels, arts = [], []
+    for d, name in ((mvc, "mean value coordinates"), (harm, "harmonic coordinates")):
+        panel, ax = ui.figure_panel(figsize=(4.4, 4.0))
+        ax.grid(False)
+        arts.append(_draw_cage2d(ax, cage, shape, cage, shape, 3, name))
+        panels.append(panel)
+
+    def update(vertex, dx, dy):
+        new = cage.copy()
+        new[vertex] += [dx, dy]
+        diag = {}
+        for d, (cage_line, shp, mark), name, Y0 in zip((mvc, harm), arts, ("MVC", "harmonic"), rest):
+            Y = d.deform(new)
+            nl = np.vstack([new, new[:1]])
+            cage_line.set_data(nl[:, 0], nl[:, 1])
+            shp.set_xy(Y)
+            mark.set_data([new[vertex, 0]], [new[vertex, 1]])
+            diag[f"{name}: min w_{vertex}"] = float(d.weights[:, vertex].min())
+            diag[f"{name}: motion against the edit"] = _backward_motion(Y0, Y, (dx, dy))
+        return diag
+
+    controls = {"vertex": ui.int_slider("cage vertex i", 0, len(cage) - 1, 3),
+                "dx": ui.slider("Δx", -1.5, 1.5, 0.05, 1.2), "dy": ui.slider("Δy", -1.5, 1.5, 0.05, 0.6)}
+    return ui.Explorer(update, controls, panels, titles=["mean value coordinates",
+                                                          "harmonic coordinates"])
+
+
+def weight_maps_figure(vertex: int = 3, resolution: int = 64):
+    """The coordinate function of one cage vertex: MVC (with negative values) vs harmonic."""
+    cage = U_CAGE
+    g = harmonic_grid(cage, resolution)
+    GX, GY = np.meshgrid(g.x, g.y, indexing="ij")
+    nodes = np.c_[GX.ravel(), GY.ravel()]
+    inside = points_in_polygon(nodes, cage)
+    mvc = np.full(nodes.shape[0], np.nan)
+    mvc[inside] = mean_value_coordinates(nodes[inside], cage)[:, vertex]
+    har = np.where(inside, g.values[..., vertex].ravel(), np.nan)
+    fig, axes = _figure(1, 2, figsize=(9.5, 4.2))
+    vmax = float(np.nanmax(np.r_[mvc, har]))
+    vmin = min(float(np.nanmin(mvc)), -1e-3)
+    # the negative side is stretched so that small negative MVC weights show in blue
+    norm = mcolors.TwoSlopeNorm(vmin=vmin, vcenter=0.0, vmax=vmax)
+    for ax, w, name in zip(axes, (mvc, har), ("MVC", "harmonic")):
+        W = w.reshape(GX.shape)
+        im = ax.pcolormesh(GX, GY, W, cmap="RdBu_r", norm=norm, shading="auto")
+        if np.nanmin(W) < 0:
+            ax.contour(GX, GY, np.ma.masked_invalid(W), levels=[0.0], colors="k",
+                       linewidths=1.0, linestyles="--")
+        loop = np.vstack([cage, cage[:1]])
+        ax.plot(loop[:, 0], loop[:, 1], "-", color="k", lw=1)
+        ax.plot(*cage[vertex], "o", color=MOVED_COLOUR, ms=9)
+        ax.set_aspect("equal")
+        ax.set_title(f"{name} weight of vertex {vertex}: min {np.nanmin(W):+.3f}")
+    fig.colorbar(im, ax=axes, shrink=0.8, label="w_i (blue: negative; dashed: w_i = 0)")
+    return fig
+
+
+# ---------------------------------------------------------------------------------------
+# Cage 3D
+# ---------------------------------------------------------------------------------------
+
+
+def cage3d_explorer(subdivisions: int = 3):
+    """A sphere-like mesh in a box cage (12 triangles); sliders move one cage vertex."""
+    V, F = icosphere(subdivisions, radius=0.42)
+    V = V * [1.0, 0.8, 1.1] + 0.5
+    CV, CF = box_cage([0, 0, 0], [1, 1, 1], divisions=1)
+    deformer = CageDeformer.build(V, CV, CF)
+    panel = ui.PyVistaPanel(window_size=(520, 420))
+    mesh = _mesh(V, F)
+    cage = _mesh(CV, CF)
+    panel.plotter.add_mesh(mesh, color="#8fd19e", smooth_shading=True)
+    panel.plotter.add_mesh(cage, style="wireframe", color=LATTICE_COLOUR, line_width=1.5)
+    sel = _point_cloud(CV[:1])
+    panel.plotter.add_mesh(sel, color=MOVED_COLOUR, point_size=16, render_points_as_spheres=True)
+    _camera(panel)
+
+    def update(vertex, dx, dy, dz):
+        new = CV.copy()
+        new[vertex] += [dx, dy, dz]
+        mesh.points = deformer.deform(new)
+        cage.points = new
+        sel.points = new[vertex][None]
+        return {"cage vertex": int(vertex), "min weight": float(deformer.weights.min()),
+                "max vertex displacement": float(np.linalg.norm(mesh.points - V, axis=1).max())}
+
+    controls = {"vertex": ui.int_slider("cage vertex", 0, len(CV) - 1, 7),
+                "dx": ui.slider("Δx", -0.8, 0.8, 0.05, 0.5), "dy": ui.slider("Δy", -0.8, 0.8, 0.05, 0.5),
+                "dz": ui.slider("Δz", -0.8, 0.8, 0.05, 0.6)}
+    return ui.Explorer(update, controls, panel)
