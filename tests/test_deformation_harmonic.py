@@ -32,9 +32,13 @@ def test_concave_cage_positive_partition_of_unity_and_harmonic():
     assert v.min() >= -1e-14 and v.max() <= 1 + 1e-14
     assert np.max(np.abs(v.sum(axis=2) - 1)) < 1e-12
     assert g.residual < 1e-10
-    # discrete Laplacian vanishes at interior nodes (independent of the solver)
+    # the standard 5-point Laplacian vanishes at nodes whose four neighbours are all
+    # inside (checked on the values, independently of the solver's matrix)
     lap = (v[2:, 1:-1] + v[:-2, 1:-1] + v[1:-1, 2:] + v[1:-1, :-2] - 4 * v[1:-1, 1:-1])
-    assert np.max(np.abs(lap[g.inside[1:-1, 1:-1]])) < 1e-10
+    ins = g.inside
+    regular = (ins[1:-1, 1:-1] & ins[2:, 1:-1] & ins[:-2, 1:-1] & ins[1:-1, 2:] & ins[1:-1, :-2])
+    assert regular.sum() > 1000
+    assert np.max(np.abs(lap[regular])) < 1e-10
 
 
 def test_harmonic_positive_where_mvc_is_negative():
@@ -43,16 +47,34 @@ def test_harmonic_positive_where_mvc_is_negative():
     assert harmonic_coordinates(x, U_SHAPE, resolution=48).min() >= 0
 
 
-def test_linear_precision_improves_with_the_grid():
+@pytest.mark.parametrize("n", [24, 61])
+def test_linear_precision_at_the_nodes_and_away_from_the_cage(n):
+    # Shortley-Weller arms take the boundary value where a grid line crosses the cage, so
+    # the discrete solution reproduces linear functions exactly at the interior nodes
+    g = harmonic_grid(U_SHAPE, resolution=n)
+    GX, GY = np.meshgrid(g.x, g.y, indexing="ij")
+    nodes = np.c_[GX.ravel(), GY.ravel()][g.inside.ravel()]
+    W = g.values.reshape(-1, len(U_SHAPE))[g.inside.ravel()]
+    assert np.max(np.abs(W @ U_SHAPE - nodes)) < 1e-12
+    # and so at points whose grid cell lies inside; elsewhere the error is O(h)
     rng = np.random.default_rng(1)
-    X = _inside(U_SHAPE, 800, rng)
-    errs = []
-    for n in (24, 48, 96):
-        W = harmonic_coordinates(X, U_SHAPE, resolution=n)
-        assert np.max(np.abs(W.sum(axis=1) - 1)) < 1e-12
-        errs.append(np.max(np.abs(W @ U_SHAPE - X)))
-    assert errs[0] > errs[1] > errs[2]
-    assert errs[2] < 0.05
+    X = _inside(U_SHAPE, 2000, rng)
+    d = boundary_hat_values(X, U_SHAPE)[1]
+    err = np.linalg.norm(g.weights(X) @ U_SHAPE - X, axis=1)
+    far = d > 1.5 * g.spacing
+    assert far.sum() > 500 and err[far].max() < 1e-12
+    assert err.max() < 2 * g.spacing
+
+
+def test_harmonic_and_mvc_agree_on_a_convex_cage_only_roughly():
+    # both are barycentric coordinates; in a convex cage they differ but are both positive
+    pent = np.array([[0, 0], [2, 0], [2.6, 1.5], [1, 2.6], [-0.6, 1.5]])
+    rng = np.random.default_rng(3)
+    X = _inside(pent, 300, rng)
+    Wh = harmonic_coordinates(X, pent, resolution=64)
+    Wm = mean_value_coordinates(X, pent)
+    assert Wh.min() >= 0 and Wm.min() >= 0
+    assert 1e-3 < np.abs(Wh - Wm).max() < 0.2
 
 
 def test_boundary_values_are_the_hat_functions():

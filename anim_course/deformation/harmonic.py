@@ -12,10 +12,12 @@ cages, where mean value coordinates go negative. They sum to one and reproduce l
 functions up to the grid's resolution. The price: a grid and a sparse linear solve
 instead of a closed form, and no values outside the cage.
 
-Here the Laplacian is the 5-point finite difference on a regular grid; grid nodes on or
-outside the cage carry the boundary values ``φ_i`` of their closest point on the cage,
-and the interior nodes are solved for with one sparse LU factorisation for all ``M``
-coordinate functions at once.
+Here the Laplacian is the 5-point finite difference on a regular grid, with the
+Shortley–Weller arms where a grid line crosses the cage (the boundary value ``φ_i`` is
+taken at the crossing itself, so linear functions are reproduced exactly at the nodes);
+the interior nodes are solved for with one sparse LU factorisation for all ``M``
+coordinate functions at once. Nodes on or outside the cage carry the boundary values of
+their closest cage point; they enter only the interpolation in cells cut by the cage.
 
 References
 ----------
@@ -151,6 +153,36 @@ class HarmonicGrid:
         return W
 
 
+def _segment_crossing(P, step, V):
+    """First crossing of the segments P -> P + step with the polygon V.
+
+    Returns the fraction ``theta`` in (0, 1] of the step and the hat values there.
+    """
+    a = V
+    e = np.roll(V, -1, axis=0) - V
+    # solve P + theta * step = a + t * e for every (segment, edge)
+    den = step[0] * e[:, 1] - step[1] * e[:, 0]                      # (M,)
+    rel = a[None, :, :] - P[:, None, :]                              # (K, M, 2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        theta = (rel[..., 0] * e[:, 1] - rel[..., 1] * e[:, 0]) / den
+        t = (rel[..., 0] * step[1] - rel[..., 1] * step[0]) / den
+    ok = (np.abs(den) > 0) & (theta > 1e-12) & (theta <= 1 + 1e-12) & (t >= -1e-12) & (t <= 1 + 1e-12)
+    theta = np.where(ok, theta, np.inf)
+    k = np.argmin(theta, axis=1)
+    n = np.arange(P.shape[0])
+    th = theta[n, k]
+    tk = np.clip(t[n, k], 0.0, 1.0)
+    found = np.isfinite(th)
+    M = V.shape[0]
+    phi = np.zeros((P.shape[0], M))
+    phi[n, k] = 1.0 - tk
+    phi[n, (k + 1) % M] += tk
+    if not np.all(found):  # no crossing found (round-off at a vertex): use the far end
+        phi[~found] = boundary_hat_values(P[~found] + step, V)[0]
+        th = np.where(found, th, 1.0)
+    return np.minimum(th, 1.0), phi
+
+
 def harmonic_grid(cage_vertices, resolution: int = 96, *, margin: float = 0.05) -> HarmonicGrid:
     """Solve for the harmonic coordinates of a polygon cage on a regular grid.
 
@@ -207,18 +239,43 @@ def harmonic_grid(cage_vertices, resolution: int = 96, *, margin: float = 0.05) 
     ids[ii, jj] = np.arange(ii.size)
     nu = ii.size
     if nu:
-        # 5-point Laplacian: 4 h_p - sum of the four neighbours = 0 at each interior node
-        rows, cols, vals = [np.arange(nu)], [np.arange(nu)], [np.full(nu, 4.0)]
+        P = nodes.reshape(nx, ny, 2)[ii, jj]
+        diag = np.zeros(nu)
+        rows, cols, vals = [], [], []
         rhs = np.zeros((nu, M))
-        for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-            ni, nj = ii + di, jj + dj
-            nid = ids[ni, nj]
-            unk = nid >= 0
-            rows.append(np.flatnonzero(unk))
-            cols.append(nid[unk])
-            vals.append(-np.ones(int(unk.sum())))
-            known = ~unk                                 # Dirichlet neighbour: to the right side
-            np.add.at(rhs, np.flatnonzero(known), values[ni[known], nj[known]])
+        for axis in (0, 1):
+            # Shortley-Weller Laplacian along this axis: where the arm towards a neighbour
+            # crosses the cage at theta*h (0 < theta <= 1), the neighbour is replaced by the
+            # boundary value phi at the crossing, and
+            #   u_xx ~ 2/(h_e + h_w) [(u_e - u_P)/h_e - (u_P - u_w)/h_w],  h_e = theta_e h.
+            # It is exact for linear functions and keeps the maximum principle (an M-matrix).
+            arms = []
+            for sign in (1, -1):
+                di, dj = (sign, 0) if axis == 0 else (0, sign)
+                nid = ids[ii + di, jj + dj]
+                theta = np.ones(nu)
+                bval = values[ii + di, jj + dj].copy()       # on-cage neighbours: theta = 1
+                cut = np.flatnonzero(nid < 0)
+                if cut.size:
+                    step = np.array([di, dj], float) * h
+                    th, ph = _segment_crossing(P[cut], step, V)
+                    theta[cut] = th
+                    bval[cut] = ph
+                arms.append((nid, theta, bval))
+            (n_e, t_e, b_e), (n_w, t_w, b_w) = arms
+            a_e = 2.0 / (t_e * (t_e + t_w))
+            a_w = 2.0 / (t_w * (t_e + t_w))
+            diag += a_e + a_w
+            for nid, a, b in ((n_e, a_e, b_e), (n_w, a_w, b_w)):
+                unk = nid >= 0
+                rows.append(np.flatnonzero(unk))
+                cols.append(nid[unk])
+                vals.append(-a[unk])
+                known = np.flatnonzero(~unk)              # boundary value: to the right side
+                rhs[known] += a[known, None] * b[known]
+        rows.append(np.arange(nu))
+        cols.append(np.arange(nu))
+        vals.append(diag)
         A = sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
                           shape=(nu, nu))
         sol = spla.splu(A).solve(rhs)

@@ -43,8 +43,12 @@ def chaikin(polygon, iterations: int = 3) -> np.ndarray:
     return P
 
 
-def u_shape_outline(inset: float = 0.18, iterations: int = 4) -> np.ndarray:
+def u_shape_outline(inset: float = 0.18, iterations: int = 3, spacing: float = 0.15) -> np.ndarray:
     """A smooth concave outline (a "U") that fits inside :data:`U_CAGE`.
+
+    The inset U polygon is resampled every ``spacing`` and then rounded by Chaikin corner
+    cutting, so the rounding stays local to the corners and the outline stays inside
+    the cage.
 
     Examples
     --------
@@ -53,9 +57,15 @@ def u_shape_outline(inset: float = 0.18, iterations: int = 4) -> np.ndarray:
     True
     """
     d = check_positive(inset, "inset")
-    inner = np.array([[d, d], [3 - d, d], [3 - d, 3 - d], [2 + d, 3 - d], [2 + d, 1 + d],
-                      [1 - d, 1 + d], [1 - d, 3 - d], [d, 3 - d]])
-    return chaikin(inner, iterations)
+    inner = np.array([[d, d], [3 - d, d], [3 - d, 3 - d], [2 + d, 3 - d], [2 + d, 1 - d],
+                      [1 - d, 1 - d], [1 - d, 3 - d], [d, 3 - d]])
+    nxt = np.roll(inner, -1, axis=0)
+    pts = []
+    for a, b in zip(inner, nxt):  # eight edges
+        k = max(1, int(np.ceil(np.linalg.norm(b - a) / check_positive(spacing, "spacing"))))
+        t = np.arange(k)[:, None] / k
+        pts.append(a + t * (b - a))
+    return chaikin(np.vstack(pts), iterations)
 
 
 def star_outline(n: int = 200, arms: int = 5, r_in: float = 0.45, r_out: float = 1.0,
