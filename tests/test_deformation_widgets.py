@@ -1,0 +1,50 @@
+"""The notebook's panels build, update without errors and show the lecture's points."""
+
+import numpy as np
+import pytest
+
+pytest.importorskip("ipywidgets")
+from anim_course.deformation import widgets as dw  # noqa: E402
+
+
+def test_2d_explorers_update_and_report():
+    e = dw.ffd2d_explorer()
+    assert e.last_error is None
+    d = e.refresh()
+    assert d["max shape displacement"] > 0
+    e.set(dx=0.0, dy=0.0)                 # nothing moved: the shape is where it was
+    assert e.last_error is None
+    assert "max shape displacement" in e.readout.widget.value
+    diag = e.update_fn(i=1, j=1, dx=0.0, dy=0.0)
+    assert diag["max shape displacement"] < 1e-12
+
+
+def test_cage_explorer_shows_mvc_moving_against_the_edit_and_harmonic_not():
+    e = dw.cage2d_explorer(resolution=32)
+    d = e.update_fn(vertex=3, dx=1.2, dy=0.6)
+    assert d["MVC: min w_3"] < 0 <= d["harmonic: min w_3"]
+    assert d["MVC: motion against the edit"] > 1e-3
+    assert d["harmonic: motion against the edit"] < 1e-12
+
+
+def test_static_figures_draw():
+    for make in (dw.ffd2d_figure, dw.effd_top_view_figure):
+        fig = make()
+        assert len(fig.axes) == 2
+    fig, info = dw.effd_newton_figure()
+    assert info["converged"] and info["residuals"][-1] < 1e-12 and info["iterations"] <= 8
+    fig = dw.weight_maps_figure(resolution=32)
+    assert "min -" in fig.axes[0].get_title() and "min +" in fig.axes[1].get_title()
+
+
+def test_3d_explorers_render_off_screen():
+    pytest.importorskip("pyvista")
+    for make in (dw.ffd3d_explorer, dw.effd3d_explorer, dw.cage3d_explorer):
+        e = make() if make is dw.effd3d_explorer else make(subdivisions=1)
+        assert e.last_error is None, e.last_error
+        assert e.panels[0].widget.value[:4] == b"\x89PNG"
+    e = dw.effd3d_explorer()
+    with_c1 = e.update_fn(a=1, r=2, z=3, push=0.5, dz=0.0, keep_c1=True)
+    without = e.update_fn(a=1, r=2, z=3, push=0.5, dz=0.0, keep_c1=False)
+    assert with_c1["continuity error"] < 1e-12 < without["continuity error"]
+    assert np.isfinite(without["continuity error"])
