@@ -43,7 +43,7 @@ def chaikin(polygon, iterations: int = 3) -> np.ndarray:
     return P
 
 
-def u_shape_outline(inset: float = 0.18, iterations: int = 3, spacing: float = 0.15) -> np.ndarray:
+def u_shape_outline(inset: float = 0.18, iterations: int = 4, spacing: float = 0.35) -> np.ndarray:
     """A smooth concave outline (a "U") that fits inside :data:`U_CAGE`.
 
     The inset U polygon is resampled every ``spacing`` and then rounded by Chaikin corner

@@ -428,10 +428,10 @@ def cage2d_explorer(resolution: int = 64):
     shape, cage, mvc, harm = _cage2d_setup(resolution)
     rest = [mvc.deform(cage), harm.deform(cage)]
     panels, arts = [], []
-    for d, name in ((mvc, "mean value coordinates"), (harm, "harmonic coordinates")):
+    for d in (mvc, harm):
         panel, ax = ui.figure_panel(figsize=(4.4, 4.0))
         ax.grid(False)
-        arts.append(_draw_cage2d(ax, cage, shape, cage, shape, 3, name))
+        arts.append(_draw_cage2d(ax, cage, shape, cage, shape, 3, ""))
         panels.append(panel)
 
     def update(vertex, dx, dy):
