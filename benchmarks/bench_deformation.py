@@ -118,7 +118,7 @@ CASES = [
          lambda: mean_value_coordinates(X_MVC, CAGE_V, CAGE_F),
          baseline="3D MVC 10k points x 100-face cage: per-face loop", target_ms=500, repeat=3),
     Case("EFFD local coords 10k points, 8 blocks: Newton in every block", effd_every_block,
-         repeat=3),
+         repeat=1),
     Case("EFFD local coords 10k points, 8 blocks: effd_local_coords()",
          lambda: effd_local_coords(X_EFFD, CYL),
          baseline="EFFD local coords 10k points, 8 blocks: Newton in every block",

@@ -40,7 +40,6 @@ def test_floater_square_centre_and_edge():
 
 def test_floater_matches_the_tangent_formula():
     # independent evaluation with explicit angles: w_i = (tan(a_{i-1}/2) + tan(a_i/2)) / r_i
-    rng = np.random.default_rng(0)
     V = np.array([[0, 0], [2, -0.5], [3, 1], [1.5, 2.5], [-0.5, 1.2]])
     x = np.array([1.2, 0.8])
     W = mean_value_coordinates(x[None], V)[0]

@@ -293,12 +293,6 @@ def _mvc_3d(X, V, F, tol, refine=True, chunk=2048):
     return out, special, bad
 
 
-@dataclass
-class _MVCInfo:
-    on_cage: np.ndarray
-    failed: np.ndarray
-
-
 def mean_value_coordinates(points, cage_vertices, cage_faces=None, *, return_info: bool = False,
                            tol: float = ON_CAGE_TOL):
     """Mean value coordinates of points with respect to a 2D polygon or a 3D triangle cage.
