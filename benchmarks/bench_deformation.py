@@ -125,6 +125,26 @@ CASES = [
          target_ms=1000, repeat=3),
 ]
 
+def cpu_times(cases=CASES, repeat=3):
+    """CPU time (process_time) of the cases with a target: on a shared, loaded machine
+    the wall-clock figures above include time spent waiting for a core."""
+    import time
+
+    print("\nCPU time of the targeted cases (load-independent):")
+    for case in cases:
+        if case.target_ms is None:
+            continue
+        samples = []
+        for _ in range(repeat):
+            t0 = time.process_time()
+            case.run()
+            samples.append(1e3 * (time.process_time() - t0))
+        med = sorted(samples)[len(samples) // 2]
+        verdict = "ok" if med <= case.target_ms else "SLOW"
+        print(f"  {case.figure:<62} {med:8.1f} ms cpu  (target {case.target_ms:g} ms) {verdict}")
+
+
 if __name__ == "__main__":
     _check()
     main(CASES, "deformation")
+    cpu_times()

@@ -253,7 +253,7 @@ def _mvc_3d_chunk(X, V, F, tol, incidence):
     return out, special, bad, dist, np.pi - h, d.min(axis=1)
 
 
-def _mvc_3d(X, V, F, tol, refine=True, chunk=2048):
+def _mvc_3d(X, V, F, tol, refine=True, chunk=256):
     """Ju–Schaefer–Warren mean value coordinates for a closed triangle cage."""
     import scipy.sparse as sp  # imported here: keeps `import` of the package fast
 

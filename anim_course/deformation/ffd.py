@@ -336,7 +336,7 @@ def _check_control(control_points, lattice):
     return P
 
 
-def ffd(points, lattice: FFDLattice, control_points, *, chunk: int = 4096) -> np.ndarray:
+def ffd(points, lattice: FFDLattice, control_points, *, chunk: int = 2048) -> np.ndarray:
     """Deform points with a (moved) FFD lattice.
 
     Parameters
