@@ -34,6 +34,7 @@ class Row:
     script: str
     figure: str
     median_ms: float
+    cpu_ms: float = 0.0
     ratio: float | None = None
     baseline: str | None = None
     target_ms: float | None = None
@@ -47,23 +48,31 @@ class Row:
         return "ok" if self.median_ms <= self.target_ms else "SLOW"
 
 
-def time_case(case: Case) -> list[float]:
+def time_case(case: Case) -> tuple[list[float], list[float]]:
+    """Wall-clock and process CPU times (ms) of ``case.repeat`` runs after a warm-up.
+
+    The CPU time (all threads of this process) is printed beside the wall time: on a
+    machine shared with other work the wall time is inflated by waiting for a core,
+    the CPU time much less so.
+    """
     if case.setup is not None:
         case.setup()
     case.run()  # warm up (imports, caches)
-    samples = []
+    wall, cpu = [], []
     for _ in range(max(1, case.repeat)):
-        t0 = time.perf_counter()
+        c0, t0 = time.process_time(), time.perf_counter()
         case.run()
-        samples.append(1e3 * (time.perf_counter() - t0))
-    return samples
+        wall.append(1e3 * (time.perf_counter() - t0))
+        cpu.append(1e3 * (time.process_time() - c0))
+    return wall, cpu
 
 
 def run_cases(script: str, cases: list[Case]) -> list[Row]:
     rows: dict[str, Row] = {}
     for case in cases:
-        samples = time_case(case)
+        samples, cpu = time_case(case)
         rows[case.figure] = Row(script, case.figure, statistics.median(samples),
+                                statistics.median(cpu),
                                 baseline=case.baseline, target_ms=case.target_ms,
                                 note=case.note, samples=samples)
     for row in rows.values():
@@ -75,14 +84,16 @@ def run_cases(script: str, cases: list[Case]) -> list[Row]:
 
 
 def print_table(rows: list[Row]) -> None:
-    head = f"{'script':<18} {'figure':<58} {'median':>10} {'vs baseline':>12} {'target':>9}  "
+    head = (f"{'script':<18} {'figure':<58} {'median':>10} {'cpu':>10} {'vs baseline':>12} "
+            f"{'target':>9}  ")
     print(head)
     print("-" * len(head))
     for r in rows:
         ratio = f"{r.ratio:.1f}x" if r.ratio is not None else "baseline" if any(
             o.baseline == r.figure for o in rows) else ""
         target = f"{r.target_ms:g} ms" if r.target_ms is not None else ""
-        print(f"{r.script:<18} {r.figure:<58} {r.median_ms:>7.2f} ms {ratio:>12} {target:>9}  "
+        print(f"{r.script:<18} {r.figure:<58} {r.median_ms:>7.2f} ms {r.cpu_ms:>7.2f} ms "
+              f"{ratio:>12} {target:>9}  "
               f"{r.verdict}{('  ' + r.note) if r.note else ''}")
 
 
