@@ -1,0 +1,553 @@
+"""The particle system (粒子系统) in structure-of-arrays form.
+
+A :class:`ParticleSystem` holds the notes' *system attributes* (粒子系统属性):
+
+==================  ===================================================================
+notes               here
+==================  ===================================================================
+Particle List       ``system.particles``: a :class:`ParticleState`, one numpy array per
+                    attribute (structure of arrays), the live particles first
+Position            ``system.position``: the origin the emitters are placed relative to
+Emission Rate       ``system.emitters``: each :class:`~.emitters.Emitter` has its mean and
+                    variance per frame (possibly functions of time)
+Forces              ``system.forces``: the force fields (gravity, drag, wind, …)
+Current State       ``system.state``: ``"emitting"``, ``"stopped"`` (an explosion stops
+                    emitting right after its burst) or ``"finished"`` (nothing left)
+Blending            ``system.blending``: ``"alpha"`` or ``"additive"`` (for the renderer)
+Representation      ``system.representation``: ``"points"``, ``"discs"`` or ``"streaks"``
+==================  ===================================================================
+
+and every particle carries the notes' *particle attributes* (粒子的属性): position ``x``,
+velocity ``v``, size, mass ``m``, the force accumulator ``f`` (力累加器), lifetime and age
+(生命周期), and render attributes (colour with opacity, size over the life).
+
+One call of :meth:`ParticleSystem.step` advances one frame of length ``h``; it performs
+the frame cycle of the notes:
+
+4. move the living particles by their dynamics (forces → accumulator → ``a = f/m`` →
+   one step of an integrator from :mod:`anim_course.integrators`), collide them with the
+   ground, and age them by ``h``;
+3. delete the particles whose age has reached their lifetime (删除已经超过生命周期的粒子);
+1. generate the new particles of this frame by the controlled random process
+   (生成新的粒子);
+2. give them their initial attributes (赋予新粒子一定的属性);
+5. the render attributes (colour, opacity, size over the life) are updated, ready for
+   drawing (绘制), which :mod:`anim_course.particles.widgets` does.
+
+The system at frame ``k`` (time ``k h``) therefore shows the particles born at frames
+``k − K + 1 … k`` that are still alive, where a particle of lifetime ``L`` lives
+``K = ⌈L / h⌉`` frames: it is deleted exactly in the first frame at which its age
+``(k − born) h`` reaches ``L``. Particles never interact (assumption 1).
+
+References
+----------
+.. [1] W. T. Reeves, "Particle systems—a technique for modeling a class of fuzzy
+   objects", ACM Transactions on Graphics 2(2) (1983) 91–108.
+.. [2] A. Witkin, "Particle system dynamics", SIGGRAPH course notes *Physically Based
+   Modeling* (1997/2001) (the force accumulator).
+
+Examples
+--------
+>>> from anim_course.particles import Emitter, Gravity, ParticleSystem
+>>> ps = ParticleSystem([Emitter(mean=10.0, lifetime=0.5)], forces=[Gravity()],
+...                     h=0.1, seed=0)
+>>> ps.run(20).count  # 10 per frame, each alive for 5 frames
+50
+"""
+
+from __future__ import annotations
+
+import copy
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from anim_course import integrators
+from anim_course._checks import (
+    check_choice,
+    check_int,
+    check_positive,
+    check_scalar,
+    describe,
+)
+from anim_course.particles.emitters import Emitter, check_emitter
+from anim_course.particles.forces import Force, accumulate
+
+__all__ = [
+    "ParticleState",
+    "Ground",
+    "Frame",
+    "Recording",
+    "ParticleSystem",
+    "STATES",
+    "BLENDINGS",
+    "REPRESENTATIONS",
+]
+
+STATES = ("emitting", "stopped", "finished")
+BLENDINGS = ("alpha", "additive")
+REPRESENTATIONS = ("points", "discs", "streaks")
+
+
+class ParticleState:
+    """All particles' attributes, one array per attribute (structure of arrays).
+
+    The arrays have a capacity that grows by doubling; the first ``n`` rows are the live
+    particles and the attribute properties (``x``, ``v``, ``f`` …) are views of them.
+    Removing particles compacts the live rows (order preserved); adding writes after
+    them. No Python loop ever runs over particles.
+
+    Attributes (shape for n live particles, d dimensions)
+    -----------------------------------------------------
+    x, v, f : (n, d)
+        Position, velocity, force accumulator (力累加器).
+    m, size, lifetime, age : (n,)
+        Mass, current size, lifetime and age in seconds.
+    color : (n, 4)
+        Current RGBA (colour and opacity, 透明度).
+    size0, color0 : birth size and colour;  born : (n,) int, the frame of birth;
+    id : (n,) int, unique per system;  source : (n,) int, index of the emitter.
+
+    Examples
+    --------
+    >>> s = ParticleState(2)
+    >>> _ = s.add({"x": np.zeros((3, 2)), "v": np.ones((3, 2)), "m": np.ones(3),
+    ...        "lifetime": np.ones(3), "size0": np.ones(3), "color0": np.ones((3, 4))},
+    ...       born=0, source=0)
+    >>> s.n, s.x.shape, s.id.tolist()
+    (3, (3, 2), [0, 1, 2])
+    >>> s.remove(np.array([False, True, False]))
+    >>> s.id.tolist()
+    [0, 2]
+    """
+
+    VECTOR = ("x", "v", "f")
+    SCALAR = ("m", "size", "size0", "lifetime", "age")
+    COLOUR = ("color", "color0")
+    INTEGER = ("born", "id", "source")
+
+    def __init__(self, dim: int, capacity: int = 256) -> None:
+        self.dim = check_int(dim, "dim", low=1, high=3)
+        self.n = 0
+        self.next_id = 0
+        self._cap = 0
+        self._data: dict[str, np.ndarray] = {}
+        self._grow(max(1, int(capacity)))
+
+    def _grow(self, cap: int) -> None:
+        new = {}
+        for k in self.VECTOR:
+            new[k] = np.zeros((cap, self.dim))
+        for k in self.SCALAR:
+            new[k] = np.zeros(cap)
+        for k in self.COLOUR:
+            new[k] = np.zeros((cap, 4))
+        for k in self.INTEGER:
+            new[k] = np.zeros(cap, dtype=np.int64)
+        for k, arr in self._data.items():
+            new[k][: self.n] = arr[: self.n]
+        self._data = new
+        self._cap = cap
+
+    def __getattr__(self, name):
+        data = self.__dict__.get("_data")
+        if data is not None and name in data:
+            return data[name][: self.__dict__["n"]]
+        raise AttributeError(name)
+
+    @property
+    def capacity(self) -> int:
+        return self._cap
+
+    def fields(self) -> tuple[str, ...]:
+        return self.VECTOR + self.SCALAR + self.COLOUR + self.INTEGER
+
+    def add(self, attrs: dict, born: int, source: int) -> np.ndarray:
+        """Append particles with the attributes in ``attrs`` (arrays of length k).
+
+        Returns the slice index array of the new rows.
+        """
+        k = int(len(attrs["x"]))
+        if k == 0:
+            return np.arange(self.n, self.n)
+        if self.n + k > self._cap:
+            self._grow(max(2 * self._cap, self.n + k))
+        sl = slice(self.n, self.n + k)
+        D = self._data
+        D["x"][sl] = attrs["x"]
+        D["v"][sl] = attrs["v"]
+        D["f"][sl] = 0.0
+        D["m"][sl] = attrs["m"]
+        D["lifetime"][sl] = attrs["lifetime"]
+        D["size0"][sl] = attrs["size0"]
+        D["size"][sl] = attrs["size0"]
+        D["color0"][sl] = attrs["color0"]
+        D["color"][sl] = attrs["color0"]
+        D["age"][sl] = 0.0
+        D["born"][sl] = born
+        D["source"][sl] = source
+        D["id"][sl] = np.arange(self.next_id, self.next_id + k)
+        self.next_id += k
+        self.n += k
+        return np.arange(sl.start, sl.stop)
+
+    def remove(self, dead: np.ndarray) -> None:
+        """Delete the particles where the boolean mask ``dead`` (length n) is True."""
+        if not np.any(dead):
+            return
+        keep = np.flatnonzero(~dead)
+        m = keep.size
+        for arr in self._data.values():
+            arr[:m] = arr[keep]
+        self.n = m
+
+    def snapshot(self) -> dict:
+        """Copies of the live attributes (for recording or comparison)."""
+        return {k: self._data[k][: self.n].copy() for k in self.fields()}
+
+
+@dataclass
+class Ground:
+    """A ground plane ``x[axis] = height`` with restitution (恢复系数) and friction.
+
+    A particle found below the plane after a step is reflected back above it: the
+    penetration is mirrored and scaled by the restitution ``e``, the normal velocity
+    becomes ``−e v_n`` and the tangential velocity is scaled by ``1 − friction``.
+    """
+
+    height: float = 0.0
+    restitution: float = 0.5
+    friction: float = 0.0
+    axis: int = -1
+
+    def __post_init__(self):
+        self.height = check_scalar(self.height, "height")
+        self.restitution = check_scalar(self.restitution, "restitution", low=0.0, high=1.0)
+        self.friction = check_scalar(self.friction, "friction", low=0.0, high=1.0)
+        self.axis = check_int(self.axis, "axis", low=-3, high=2)
+
+    def apply(self, x: np.ndarray, v: np.ndarray) -> int:
+        """Resolve collisions in place; returns how many particles hit the ground."""
+        ax = self.axis % x.shape[1]
+        below = x[:, ax] < self.height
+        if not np.any(below):
+            return 0
+        e = self.restitution
+        idx = np.flatnonzero(below)
+        x[idx, ax] = self.height + e * (self.height - x[idx, ax])
+        vn = v[idx, ax]
+        v[idx, ax] = np.where(vn < 0.0, -e * vn, vn)
+        if self.friction:
+            tang = [i for i in range(x.shape[1]) if i != ax]
+            v[np.ix_(idx, tang)] *= 1.0 - self.friction
+        return int(idx.size)
+
+
+@dataclass
+class Frame:
+    """What a renderer needs of one frame: positions, colours, sizes, sources, velocity."""
+
+    t: float
+    x: np.ndarray
+    color: np.ndarray
+    size: np.ndarray
+    source: np.ndarray
+    v: np.ndarray
+    state: str
+
+    @property
+    def count(self) -> int:
+        return int(self.x.shape[0])
+
+
+@dataclass
+class Recording:
+    """Frames recorded by :meth:`ParticleSystem.record`, with the live count per frame."""
+
+    frames: list
+    h: float
+    blending: str
+    representation: str
+    extent: tuple = field(default=None)
+
+    @property
+    def counts(self) -> np.ndarray:
+        return np.array([f.count for f in self.frames])
+
+    @property
+    def t(self) -> np.ndarray:
+        return np.array([f.t for f in self.frames])
+
+    def __len__(self) -> int:
+        return len(self.frames)
+
+    def __getitem__(self, i) -> Frame:
+        return self.frames[i]
+
+
+class ParticleSystem:
+    """A particle system: emitters, forces, ground, and the live particles.
+
+    Parameters
+    ----------
+    emitters : Emitter or list of Emitter
+        The sources of new particles (the emission rate lives in them).
+    forces : list of Force, optional
+        Force fields added into each particle's force accumulator.
+    h : float, optional
+        Frame length in seconds (default 1/30).
+    seed : int, numpy.random.Generator or None
+        Seed of the system's ``numpy.random.default_rng``: the same seed reproduces a
+        run bit for bit.
+    ground : Ground or None, optional
+        A ground plane to bounce on.
+    position : array_like, optional
+        The system's position (the emitters are placed relative to it).
+    method : str, optional
+        Integrator for the dynamics (default ``"symplectic_euler"``, the notes'
+        explicit Euler); any of :data:`anim_course.integrators.METHODS`.
+    blending : {"alpha", "additive"}
+    representation : {"points", "discs", "streaks"}
+    name : str, optional
+
+    Raises
+    ------
+    TypeError, ValueError
+        On arguments of the wrong type or value (emitters of different dimensions, a
+        bad h, unknown method, …).
+
+    Notes
+    -----
+    Construction emits the particles of frame 0 (time 0); each :meth:`step` then
+    produces the next frame.
+    """
+
+    def __init__(self, emitters, forces=(), *, h: float = 1 / 30, seed=None,
+                 ground: Ground | None = None, position=None,
+                 method: str = "symplectic_euler", blending: str = "alpha",
+                 representation: str = "points", name: str = "") -> None:
+        if isinstance(emitters, Emitter):
+            emitters = [emitters]
+        if not isinstance(emitters, (list, tuple)) or not emitters:
+            raise TypeError(f"`emitters` must be an Emitter or a non-empty list of them, "
+                            f"got {describe(emitters)}")
+        # copies: the system's emission state (fired bursts, stop()) stays its own
+        self.emitters = [copy.copy(check_emitter(e, f"emitters[{i}]"))
+                         for i, e in enumerate(emitters)]
+        dims = {e.dim for e in self.emitters}
+        if len(dims) != 1:
+            raise ValueError(f"all emitters must have the same dimension, got {sorted(dims)}")
+        self.dim = dims.pop()
+        if self.dim not in (2, 3):
+            raise ValueError(f"particles live in 2D or 3D, got emitters in {self.dim}D")
+        for i, e in enumerate(self.emitters):
+            if e.trigger == "death" and not (0 <= e.parent < len(self.emitters)
+                                             and e.parent != i):
+                raise ValueError(f"emitters[{i}].parent must be the index of another emitter, "
+                                 f"got {e.parent}")
+        self.forces = list(forces)
+        for i, f in enumerate(self.forces):
+            if not isinstance(f, Force) and not callable(f):
+                raise TypeError(f"`forces[{i}]` must be a force field, got {describe(f)}")
+        self.h = check_positive(h, "h")
+        self.rng = np.random.default_rng(seed)
+        if ground is not None and not isinstance(ground, Ground):
+            raise TypeError(f"`ground` must be a Ground or None, got {describe(ground)}")
+        self.ground = ground
+        self.position = (np.zeros(self.dim) if position is None
+                         else np.asarray(position, dtype=float).reshape(self.dim))
+        self.method = check_choice(method, "method", integrators.METHODS)
+        self.blending = check_choice(blending, "blending", BLENDINGS)
+        self.representation = check_choice(representation, "representation", REPRESENTATIONS)
+        self.name = name
+        self.particles = ParticleState(self.dim)
+        self.frame = 0
+        self.state = "emitting"
+        self.status = "ok"
+        self.births = 0
+        self.deaths = 0
+        self.hits = 0
+        for e in self.emitters:
+            e._fired, e._fired_at = False, -np.inf
+        self._end_color = np.array([e.color_end for e in self.emitters])
+        self._end_size = np.array([e.size_end for e in self.emitters])
+        self._emit(dead=None)
+        self._update_render()
+        self._update_state()
+
+    # -- the frame cycle ------------------------------------------------------------------
+
+    @property
+    def time(self) -> float:
+        """Current time ``frame · h`` in seconds."""
+        return self.frame * self.h
+
+    @property
+    def count(self) -> int:
+        """Number of live particles."""
+        return self.particles.n
+
+    def accelerations(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Clear the force accumulator, add every field's force, return ``a = f / m``."""
+        P = self.particles
+        f = accumulate(self.forces, x, v, P.m, self.time, out=P.f)
+        return f / P.m[:, None]
+
+    def step(self) -> "ParticleSystem":
+        """Advance one frame (see the module docstring for the order); returns self."""
+        P = self.particles
+        h = self.h
+        if P.n:
+            # (4) dynamics: forces -> accumulator -> a = f / m -> one integrator step
+            with np.errstate(over="ignore", invalid="ignore"):
+                x1, v1, _ = integrators.step(self.method, P.x, P.v, self.accelerations, h)
+            P.x[:] = x1
+            P.v[:] = v1
+            bad = ~(np.isfinite(x1).all(axis=1) & np.isfinite(v1).all(axis=1))
+            if bad.any():
+                self.status = (f"{int(bad.sum())} particle(s) blew up at frame {self.frame + 1} "
+                               "and were removed: use a smaller h")
+                warnings.warn(self.status, RuntimeWarning, stacklevel=2)
+                P.remove(bad)
+            if self.ground is not None and P.n:
+                self.hits += self.ground.apply(P.x, P.v)
+        self.frame += 1
+        # age in whole frames, so that death happens exactly at the lifetime
+        P.age[:] = (self.frame - P.born) * h
+        # (3) death by age
+        dead = P.age >= P.lifetime - 1e-9 * h
+        death_info = None
+        if dead.any():
+            death_info = (P.x[dead].copy(), P.v[dead].copy(), P.source[dead].copy())
+            self.deaths += int(dead.sum())
+            P.remove(dead)
+        # (1)+(2) births with initial attributes
+        self._emit(death_info)
+        # (5) render attributes over the life
+        self._update_render()
+        self._update_state()
+        return self
+
+    def run(self, steps: int) -> "ParticleSystem":
+        """Advance ``steps`` frames; returns self."""
+        for _ in range(check_int(steps, "steps", low=0)):
+            self.step()
+        return self
+
+    def record(self, steps: int, every: int = 1) -> Recording:
+        """Run ``steps`` frames and keep every ``every``-th frame (frame 0 included)."""
+        steps = check_int(steps, "steps", low=0)
+        every = check_int(every, "every", low=1)
+        frames = [self.frame_data()]
+        for k in range(1, steps + 1):
+            self.step()
+            if k % every == 0:
+                frames.append(self.frame_data())
+        return Recording(frames, self.h * every, self.blending, self.representation)
+
+    def frame_data(self) -> Frame:
+        """The current frame's render data (copies)."""
+        P = self.particles
+        return Frame(self.time, P.x.copy(), P.color.copy(), P.size.copy(), P.source.copy(),
+                     P.v.copy(), self.state)
+
+    # -- pieces of the cycle ----------------------------------------------------------------
+
+    def _emit(self, dead) -> None:
+        t, h = self.time, self.h
+        for i, e in enumerate(self.emitters):
+            if e.trigger == "time":
+                if not e.active(t, h):
+                    continue
+                k = e.count(self.rng, t)
+                e._fired, e._fired_at = True, t
+                if k:
+                    self._add(e.sample(k, self.rng, self.position), i)
+            elif dead is not None:
+                px, pv, src = dead
+                parents = src == e.parent
+                if not parents.any():
+                    continue
+                counts = np.array([e.count(self.rng, t) for _ in range(int(parents.sum()))])
+                total = int(counts.sum())
+                if total:
+                    at = np.repeat(px[parents], counts, axis=0)
+                    vel = np.repeat(pv[parents], counts, axis=0)
+                    self._add(e.sample(total, self.rng, self.position, at=at, parent_v=vel), i)
+
+    def _add(self, attrs: dict, source: int) -> None:
+        alive = attrs["lifetime"] > 1e-9 * self.h  # a zero lifetime dies at birth
+        if not alive.all():
+            attrs = {k: v[alive] for k, v in attrs.items()}
+        self.births += int(len(attrs["x"]))
+        self.particles.add(attrs, born=self.frame, source=source)
+
+    def _update_render(self) -> None:
+        P = self.particles
+        if not P.n:
+            return
+        s = np.clip(P.age / np.maximum(P.lifetime, 1e-300), 0.0, 1.0)
+        end = self._end_color[P.source]
+        P.color[:] = P.color0 + (end - P.color0) * s[:, None]
+        P.size[:] = P.size0 * (1.0 + (self._end_size[P.source] - 1.0) * s)
+
+    def _update_state(self) -> None:
+        t, h = self.time, self.h
+        timed = [e for e in self.emitters if e.trigger == "time"]
+        if any(not e.finished(t, h) for e in timed):
+            self.state = "emitting"
+        elif self.particles.n:
+            self.state = "stopped"
+        else:
+            self.state = "finished"
+
+    def stop(self) -> None:
+        """Stop all emission now (the state becomes ``"stopped"``)."""
+        for e in self.emitters:
+            if e.trigger == "time":
+                e.stop = min(e.stop, self.time)
+                e._fired, e._fired_at = True, -np.inf
+        self._update_state()
+
+    # -- analysis -----------------------------------------------------------------------------
+
+    def expected_count(self, frame: int) -> float:
+        """Expected number of live particles at ``frame`` from the timed emitters.
+
+        ``E[N_k] = Σ_b μ(b h) · P(L > (k − b) h)`` over the birth frames ``b <= k``:
+        the mean births of each earlier frame times the probability that such a
+        particle is still alive (its lifetime exceeds its age). Death-triggered
+        emitters are not included.
+
+        Examples
+        --------
+        >>> from anim_course.particles import Emitter
+        >>> ps = ParticleSystem(Emitter(mean=12.0, variance=4.0, lifetime=1.0), h=0.25)
+        >>> round(ps.expected_count(10), 6)  # 12 per frame, 4 frames of life
+        48.0
+        """
+        from scipy.special import ndtr
+
+        k = check_int(frame, "frame", low=0)
+        h = self.h
+        b = np.arange(k + 1)
+        age = (k - b) * h
+        total = 0.0
+        for e in self.emitters:
+            if e.trigger != "time":
+                continue
+            tb = b * h
+            act = (tb >= e.start - 1e-9 * h) & (tb < e.stop - 1e-9 * h)
+            if e.burst:
+                first = np.flatnonzero(tb >= e.start - 1e-9 * h)
+                act = np.zeros_like(act)
+                if first.size:
+                    act[first[0]] = True
+            mu = np.array([e.expected_count(t) if a else 0.0 for t, a in zip(tb, act)])
+            if e.lifetime_sd > 0:
+                surv = 1.0 - ndtr((age + 1e-9 * h - e.lifetime) / e.lifetime_sd)
+            else:
+                surv = (age < e.lifetime - 1e-9 * h).astype(float)
+            total += float(np.sum(mu * surv))
+        return total
