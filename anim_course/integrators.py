@@ -133,7 +133,7 @@ def _state(x, v, h, accel):
     return x, v, h
 
 
-def explicit_euler_step(x, v, accel: Accel, h: float, a=None):
+def explicit_euler_step(x, v, accel: Accel, h: float, a=None, *, check: bool = True):
     """One step of forward (textbook explicit) Euler.
 
     ``x(t+h) = x(t) + h v(t)``, ``v(t+h) = v(t) + h a(t)``: both from the values at t.
@@ -148,6 +148,9 @@ def explicit_euler_step(x, v, accel: Accel, h: float, a=None):
         Time step, > 0.
     a : array_like, optional
         ``a(t)`` if already known (saves one evaluation).
+    check : bool, optional
+        Validate the arguments (default). Callers that pass arrays they have already
+        checked (the particle system's inner loop) may skip it.
 
     Returns
     -------
@@ -171,12 +174,12 @@ def explicit_euler_step(x, v, accel: Accel, h: float, a=None):
     >>> float(x[0]), float(v[0])
     (1.0, -0.1)
     """
-    x, v, h = _state(x, v, h, accel)
+    x, v, h = _state(x, v, h, accel) if check else (x, v, h)
     a_t = _eval(accel, x, v) if a is None else as_array(a, "a", shape=x.shape)
     return x + h * v, v + h * a_t, None
 
 
-def symplectic_euler_step(x, v, accel: Accel, h: float, a=None):
+def symplectic_euler_step(x, v, accel: Accel, h: float, a=None, *, check: bool = True):
     """One step of semi-implicit (symplectic) Euler, the notes' "explicit Euler" (显式欧拉法).
 
     In the notes' order: ``a^{t+h} = M⁻¹ f^t`` (forces at t), ``v^{t+h} = v^t + h a^{t+h}``,
@@ -215,7 +218,7 @@ def symplectic_euler_step(x, v, accel: Accel, h: float, a=None):
     >>> round(float(x[0]), 6), float(v[0])
     (0.99, -0.1)
     """
-    x, v, h = _state(x, v, h, accel)
+    x, v, h = _state(x, v, h, accel) if check else (x, v, h)
     # notes, explicit Euler (cloth): a^{t+h} = M^{-1} f^t
     a_next = _eval(accel, x, v) if a is None else as_array(a, "a", shape=x.shape)
     v_next = v + h * a_next  # v^{t+h} = v^t + h a^{t+h}
@@ -223,7 +226,7 @@ def symplectic_euler_step(x, v, accel: Accel, h: float, a=None):
     return x_next, v_next, None
 
 
-def velocity_verlet_step(x, v, accel: Accel, h: float, a=None):
+def velocity_verlet_step(x, v, accel: Accel, h: float, a=None, *, check: bool = True):
     """One step of velocity Verlet in the notes' three stages.
 
     1. ``v(t + h/2) = v(t) + a(t) h/2``
@@ -267,7 +270,7 @@ def velocity_verlet_step(x, v, accel: Accel, h: float, a=None):
     >>> float(x[0]), round(float(v[0]), 6), float(a[0])
     (0.995, -0.09975, -0.995)
     """
-    x, v, h = _state(x, v, h, accel)
+    x, v, h = _state(x, v, h, accel) if check else (x, v, h)
     a_t = _eval(accel, x, v) if a is None else as_array(a, "a", shape=x.shape)
     v_half = v + a_t * (0.5 * h)  # stage 1: v(t + h/2) = v(t) + a(t) h/2
     x_next = x + v_half * h  # stage 2: x(t + h) = x(t) + v(t + h/2) h
@@ -276,7 +279,7 @@ def velocity_verlet_step(x, v, accel: Accel, h: float, a=None):
     return x_next, v_next, a_next
 
 
-def rk4_step(x, v, accel: Accel, h: float, a=None):
+def rk4_step(x, v, accel: Accel, h: float, a=None, *, check: bool = True):
     """One step of classical fourth-order Runge–Kutta on ``y = (x, v)``.
 
     ``k1 = (v, a(x, v))``, ``k2``, ``k3`` at the midpoint, ``k4`` at the end;
@@ -316,7 +319,7 @@ def rk4_step(x, v, accel: Accel, h: float, a=None):
     >>> round(float(x[0]), 8), round(float(np.cos(0.1)), 8)
     (0.99500417, 0.99500417)
     """
-    x, v, h = _state(x, v, h, accel)
+    x, v, h = _state(x, v, h, accel) if check else (x, v, h)
     k1x, k1v = v, (_eval(accel, x, v) if a is None else as_array(a, "a", shape=x.shape))
     k2x = v + 0.5 * h * k1v
     k2v = _eval(accel, x + 0.5 * h * k1x, k2x)
@@ -337,8 +340,10 @@ _STEPPERS = {
 }
 
 
-def step(method: str, x, v, accel: Accel, h: float, a=None):
+def step(method: str, x, v, accel: Accel, h: float, a=None, *, check: bool = True):
     """One step of the named ``method`` (see :data:`METHODS`); returns ``(x, v, a_new)``.
+
+    ``check=False`` skips the argument checks (see :func:`explicit_euler_step`).
 
     Examples
     --------
@@ -347,7 +352,7 @@ def step(method: str, x, v, accel: Accel, h: float, a=None):
     0.99
     """
     check_choice(method, "method", METHODS)
-    return _STEPPERS[method](x, v, accel, h, a)
+    return _STEPPERS[method](x, v, accel, h, a, check=check)
 
 
 @dataclass

@@ -208,16 +208,20 @@ def test_render_attributes_over_life():
     ps = ParticleSystem(e, h=0.1, seed=0).run(15)
     P = ps.particles
     s = P.age / P.lifetime
-    np.testing.assert_allclose(P.color[:, 0], 1 - s)
-    np.testing.assert_allclose(P.color[:, 3], 1 - s)
-    np.testing.assert_allclose(P.size, 10 * (1 - 0.5 * s))
+    rgba, size = ps.render_attributes()
+    np.testing.assert_allclose(rgba[:, 0], 1 - s)
+    np.testing.assert_allclose(rgba[:, 2], s)
+    np.testing.assert_allclose(rgba[:, 3], 1 - s)
+    np.testing.assert_allclose(size, 10 * (1 - 0.5 * s))
+    fr = ps.frame_data()
+    np.testing.assert_array_equal(fr.color, rgba)
 
 
 def test_structure_of_arrays_compaction_and_growth():
     s = ParticleState(3, capacity=2)
     attrs = lambda k, off: {"x": np.arange(3 * k, dtype=float).reshape(k, 3) + off,  # noqa
                             "v": np.zeros((k, 3)), "m": np.ones(k), "lifetime": np.ones(k),
-                            "size0": np.ones(k), "color0": np.zeros((k, 4))}
+                            "size": np.ones(k), "color": np.zeros((k, 4))}
     s.add(attrs(5, 0.0), born=0, source=0)
     s.add(attrs(4, 100.0), born=1, source=1)
     assert s.n == 9 and s.capacity >= 9
@@ -225,8 +229,11 @@ def test_structure_of_arrays_compaction_and_growth():
     dead[[0, 3, 7]] = True
     before = s.snapshot()
     s.remove(dead)
-    for k, arr in s.snapshot().items():
-        np.testing.assert_array_equal(arr, before[k][~dead])
+    after = s.snapshot()
+    order = np.argsort(after["id"])  # survivors keep all their attributes
+    for k, arr in after.items():
+        np.testing.assert_array_equal(arr[order], before[k][~dead])
+    assert s.n == 6
     assert s.x.base is not None  # a view of the pool, not a copy
 
 
@@ -270,3 +277,27 @@ def test_system_bad_input(kwargs, exc, match):
 def test_ground_bad_input():
     with pytest.raises(ValueError, match="`restitution` must be <= 1"):
         Ground(0.0, restitution=1.5)
+
+
+def test_in_place_dynamics_equal_the_integrator_step():
+    from anim_course import integrators
+
+    ps = fountain(wind=1.5, seed=3).run(30)
+    P = ps.particles
+    x, v = P.x.copy(), P.v.copy()
+    t = ps.time
+    ref_x, ref_v, _ = integrators.symplectic_euler_step(
+        x, v, lambda xx, vv: accumulate(ps.forces, xx, vv, P.m, t) / P.m[:, None], ps.h)
+    ps._symplectic_euler_in_place(ps.h)
+    np.testing.assert_allclose(P.x, ref_x, rtol=1e-13, atol=1e-13)
+    np.testing.assert_allclose(P.v, ref_v, rtol=1e-13, atol=1e-13)
+
+
+def test_assigning_an_attribute_writes_into_the_pool():
+    ps = fountain(seed=0).run(5)
+    P = ps.particles
+    n = P.n
+    P.v += 1.0
+    P.x = np.zeros((n, 2))
+    ps.run(3)
+    assert P.v.shape[0] == P.n and P.x.shape[0] == P.n

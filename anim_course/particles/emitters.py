@@ -39,8 +39,6 @@ from dataclasses import dataclass, field
 from typing import Callable, Union
 
 import numpy as np
-from scipy.special import ndtr
-
 from anim_course._checks import (
     as_array,
     check_choice,
@@ -164,6 +162,8 @@ def emission_moments(mean: float, variance: float | None = None,
     k = np.arange(max(0, int(np.floor(mu - spread))), int(np.ceil(mu + spread)) + 2)
     lo, hi = k - 0.5, k + 0.5
     if distribution == "normal":
+        from scipy.special import ndtr  # imported here: keeps `import anim_course.particles` fast
+
         cdf = lambda z: ndtr((z - mu) / s)  # noqa: E731
     else:
         cdf = lambda z: np.clip((z - (mu - half)) / (2 * half), 0.0, 1.0)  # noqa: E731
@@ -430,7 +430,7 @@ class Emitter:
         size = np.maximum(0.0, self.size_start + self.size_sd * rng.standard_normal(n))
         mass = np.maximum(0.1 * self.mass, self.mass + self.mass_sd * rng.standard_normal(n))
         color = np.clip(self.color + self.color_sd * rng.standard_normal((n, 4)), 0.0, 1.0)
-        return {"x": x, "v": v, "lifetime": life, "size0": size, "m": mass, "color0": color}
+        return {"x": x, "v": v, "lifetime": life, "size": size, "m": mass, "color": color}
 
 
 def check_emitter(value, name="emitter") -> Emitter:

@@ -38,6 +38,14 @@ class Force:
     def __call__(self, x: np.ndarray, v: np.ndarray, m: np.ndarray, t: float) -> np.ndarray:
         raise NotImplementedError  # pragma: no cover - every field overrides it
 
+    def add_to(self, f: np.ndarray, x, v, m, t, tmp=None) -> None:
+        """Add this field's force into the accumulator ``f`` (in place).
+
+        ``tmp`` is an optional scratch array of the shape of ``f``; fields whose force is
+        cheap to form override this to avoid allocating large temporaries.
+        """
+        f += self(x, v, m, t)
+
     def _vec(self, value, name, d):
         arr = as_array(value, name, ndim=1)
         if arr.shape[0] != d:
@@ -65,6 +73,11 @@ class Gravity(Force):
     def __call__(self, x, v, m, t):
         return m[:, None] * self._vec(self.g, "g", x.shape[1])[None, :]
 
+    def add_to(self, f, x, v, m, t, tmp=None):
+        g = self._vec(self.g, "g", x.shape[1])
+        for k in np.flatnonzero(g):  # a loop over the axes, not the particles
+            f[:, k] += g[k] * m
+
 
 @dataclass
 class Drag(Force):
@@ -77,6 +90,12 @@ class Drag(Force):
 
     def __call__(self, x, v, m, t):
         return -self.k * v
+
+    def add_to(self, f, x, v, m, t, tmp=None):
+        if tmp is None:
+            tmp = np.empty_like(f)
+        np.multiply(v, -self.k, out=tmp)
+        f += tmp
 
 
 @dataclass
@@ -106,10 +125,19 @@ class Wind(Force):
         self.gust = check_scalar(self.gust, "gust")
         self.period = check_positive(self.period, "period")
 
+    def _w(self, d, t):
+        w = self._vec(self.velocity, "velocity", d)
+        return w * (1.0 + self.gust * np.sin(2 * np.pi * t / self.period))
+
     def __call__(self, x, v, m, t):
-        w = self._vec(self.velocity, "velocity", x.shape[1])
-        w = w * (1.0 + self.gust * np.sin(2 * np.pi * t / self.period))
-        return self.k * (w[None, :] - v)
+        return self.k * (self._w(x.shape[1], t)[None, :] - v)
+
+    def add_to(self, f, x, v, m, t, tmp=None):
+        if tmp is None:
+            tmp = np.empty_like(f)
+        np.subtract(self._w(x.shape[1], t)[None, :], v, out=tmp)
+        tmp *= self.k
+        f += tmp
 
 
 @dataclass
@@ -170,8 +198,11 @@ class Vortex(Force):
         return (self.strength * m / (r2 + self.softening**2))[:, None] * tang
 
 
-def accumulate(forces, x, v, m, t, out=None) -> np.ndarray:
+def accumulate(forces, x, v, m, t, out=None, tmp=None) -> np.ndarray:
     """Sum the forces of all fields into the force accumulator ``out`` (or a new array).
+
+    ``out`` is cleared first; ``tmp`` is an optional scratch array of the same shape.
+    A plain callable ``force(x, v, m, t)`` is accepted as a field too.
 
     Examples
     --------
@@ -186,5 +217,8 @@ def accumulate(forces, x, v, m, t, out=None) -> np.ndarray:
     else:
         out.fill(0.0)
     for force in forces:
-        out += force(x, v, m, t)
+        if isinstance(force, Force):
+            force.add_to(out, x, v, m, t, tmp)
+        else:
+            out += force(x, v, m, t)
     return out

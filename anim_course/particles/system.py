@@ -31,8 +31,8 @@ the frame cycle of the notes:
 1. generate the new particles of this frame by the controlled random process
    (生成新的粒子);
 2. give them their initial attributes (赋予新粒子一定的属性);
-5. the render attributes (colour, opacity, size over the life) are updated, ready for
-   drawing (绘制), which :mod:`anim_course.particles.widgets` does.
+5. drawing (绘制): :meth:`ParticleSystem.render_attributes` gives the colour, opacity and
+   size of each particle at its age, and :mod:`anim_course.particles.widgets` draws them.
 
 The system at frame ``k`` (time ``k h``) therefore shows the particles born at frames
 ``k − K + 1 … k`` that are still alive, where a particle of lifetime ``L`` lives
@@ -95,36 +95,38 @@ class ParticleState:
 
     The arrays have a capacity that grows by doubling; the first ``n`` rows are the live
     particles and the attribute properties (``x``, ``v``, ``f`` …) are views of them.
-    Removing particles compacts the live rows (order preserved); adding writes after
-    them. No Python loop ever runs over particles.
+    Removing particles moves survivors from the end into the holes; adding writes after
+    the live rows. No Python loop ever runs over particles.
 
     Attributes (shape for n live particles, d dimensions)
     -----------------------------------------------------
     x, v, f : (n, d)
         Position, velocity, force accumulator (力累加器).
     m, size, lifetime, age : (n,)
-        Mass, current size, lifetime and age in seconds.
+        Mass, size at birth, lifetime and age in seconds.
     color : (n, 4)
-        Current RGBA (colour and opacity, 透明度).
-    size0, color0 : birth size and colour;  born : (n,) int, the frame of birth;
-    id : (n,) int, unique per system;  source : (n,) int, index of the emitter.
+        RGBA at birth (colour and opacity, 透明度); the colour and size *over the life*
+        are render attributes computed at drawing time from ``age / lifetime``
+        (:meth:`ParticleSystem.render_attributes`).
+    born : (n,) int, the frame of birth;  id : (n,) int, unique per system;
+    source : (n,) int, index of the emitter.
 
     Examples
     --------
     >>> s = ParticleState(2)
     >>> _ = s.add({"x": np.zeros((3, 2)), "v": np.ones((3, 2)), "m": np.ones(3),
-    ...        "lifetime": np.ones(3), "size0": np.ones(3), "color0": np.ones((3, 4))},
+    ...        "lifetime": np.ones(3), "size": np.ones(3), "color": np.ones((3, 4))},
     ...       born=0, source=0)
     >>> s.n, s.x.shape, s.id.tolist()
     (3, (3, 2), [0, 1, 2])
-    >>> s.remove(np.array([False, True, False]))
-    >>> s.id.tolist()
-    [0, 2]
+    >>> s.remove(np.array([True, False, False]))
+    >>> sorted(s.id.tolist())
+    [1, 2]
     """
 
     VECTOR = ("x", "v", "f")
-    SCALAR = ("m", "size", "size0", "lifetime", "age")
-    COLOUR = ("color", "color0")
+    SCALAR = ("m", "size", "lifetime", "age")
+    COLOUR = ("color",)
     INTEGER = ("born", "id", "source")
 
     def __init__(self, dim: int, capacity: int = 256) -> None:
@@ -156,6 +158,17 @@ class ParticleState:
             return data[name][: self.__dict__["n"]]
         raise AttributeError(name)
 
+    def __setattr__(self, name, value):
+        data = self.__dict__.get("_data")
+        if data is not None and name in data:
+            # ``state.v += a`` or ``state.x = new``: write into the live rows, never
+            # replace the pool by a detached array
+            target = data[name][: self.__dict__["n"]]
+            if value is not target:
+                target[...] = value
+            return
+        object.__setattr__(self, name, value)
+
     @property
     def capacity(self) -> int:
         return self._cap
@@ -180,10 +193,8 @@ class ParticleState:
         D["f"][sl] = 0.0
         D["m"][sl] = attrs["m"]
         D["lifetime"][sl] = attrs["lifetime"]
-        D["size0"][sl] = attrs["size0"]
-        D["size"][sl] = attrs["size0"]
-        D["color0"][sl] = attrs["color0"]
-        D["color"][sl] = attrs["color0"]
+        D["size"][sl] = attrs["size"]
+        D["color"][sl] = attrs["color"]
         D["age"][sl] = 0.0
         D["born"][sl] = born
         D["source"][sl] = source
@@ -193,13 +204,23 @@ class ParticleState:
         return np.arange(sl.start, sl.stop)
 
     def remove(self, dead: np.ndarray) -> None:
-        """Delete the particles where the boolean mask ``dead`` (length n) is True."""
-        if not np.any(dead):
+        """Delete the particles where the boolean mask ``dead`` (length n) is True.
+
+        The holes left among the first ``n − k`` rows are filled with the surviving
+        particles from the last ``k`` rows (a vectorised swap-remove), so the cost is
+        proportional to the number of deaths, not to the number of particles. The order
+        of the survivors is therefore not preserved (``id`` identifies particles).
+        """
+        dead = np.asarray(dead, dtype=bool)
+        k = int(np.count_nonzero(dead))
+        if k == 0:
             return
-        keep = np.flatnonzero(~dead)
-        m = keep.size
-        for arr in self._data.values():
-            arr[:m] = arr[keep]
+        m = self.n - k
+        holes = np.flatnonzero(dead[:m])
+        tail = m + np.flatnonzero(~dead[m:self.n])
+        if holes.size:
+            for arr in self._data.values():
+                arr[holes] = arr[tail]
         self.n = m
 
     def snapshot(self) -> dict:
@@ -362,6 +383,7 @@ class ParticleSystem:
         self.representation = check_choice(representation, "representation", REPRESENTATIONS)
         self.name = name
         self.particles = ParticleState(self.dim)
+        self._tmp = np.empty((256, self.dim))  # scratch for the in-place dynamics
         self.frame = 0
         self.state = "emitting"
         self.status = "ok"
@@ -373,7 +395,6 @@ class ParticleSystem:
         self._end_color = np.array([e.color_end for e in self.emitters])
         self._end_size = np.array([e.size_end for e in self.emitters])
         self._emit(dead=None)
-        self._update_render()
         self._update_state()
 
     # -- the frame cycle ------------------------------------------------------------------
@@ -388,11 +409,28 @@ class ParticleSystem:
         """Number of live particles."""
         return self.particles.n
 
-    def accelerations(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+    def accelerations(self, x: np.ndarray, v: np.ndarray, out=None) -> np.ndarray:
         """Clear the force accumulator, add every field's force, return ``a = f / m``."""
         P = self.particles
-        f = accumulate(self.forces, x, v, P.m, self.time, out=P.f)
-        return f / P.m[:, None]
+        f = accumulate(self.forces, x, v, P.m, self.time, out=P.f, tmp=self._scratch(P.n))
+        return np.divide(f, P.m[:, None], out=out)
+
+    def _scratch(self, n: int) -> np.ndarray:
+        if self._tmp.shape[0] < n:
+            self._tmp = np.empty((max(n, 2 * self._tmp.shape[0]), self.dim))
+        return self._tmp[:n]
+
+    def _symplectic_euler_in_place(self, h: float) -> None:
+        # The notes' explicit Euler (= integrators.symplectic_euler_step), written in place
+        # on the particle arrays so that a frame allocates no large temporaries:
+        P = self.particles
+        tmp = self._scratch(P.n)
+        a = self.accelerations(P.x, P.v, out=tmp)  # a^{t+h} = M^{-1} f^t
+        x, v = P.x, P.v
+        a *= h
+        v += a  # v^{t+h} = v^t + h a^{t+h}
+        np.multiply(v, h, out=tmp)
+        x += tmp  # x^{t+h} = x^t + h v^{t+h}
 
     def step(self) -> "ParticleSystem":
         """Advance one frame (see the module docstring for the order); returns self."""
@@ -401,11 +439,19 @@ class ParticleSystem:
         if P.n:
             # (4) dynamics: forces -> accumulator -> a = f / m -> one integrator step
             with np.errstate(over="ignore", invalid="ignore"):
-                x1, v1, _ = integrators.step(self.method, P.x, P.v, self.accelerations, h)
-            P.x[:] = x1
-            P.v[:] = v1
-            bad = ~(np.isfinite(x1).all(axis=1) & np.isfinite(v1).all(axis=1))
-            if bad.any():
+                if self.method == "symplectic_euler":
+                    self._symplectic_euler_in_place(h)
+                else:  # x and v were checked at birth and after every step
+                    x1, v1, _ = integrators.step(self.method, P.x, P.v, self.accelerations,
+                                                 h, check=False)
+                    P.x[:] = x1
+                    P.v[:] = v1
+            x1, v1 = P.x, P.v
+            # a sum is finite only if every term is: a cheap test, the full one on failure
+            bad = None
+            if not np.isfinite(x1.sum() + v1.sum()):
+                bad = ~(np.isfinite(x1).all(axis=1) & np.isfinite(v1).all(axis=1))
+            if bad is not None and bad.any():
                 self.status = (f"{int(bad.sum())} particle(s) blew up at frame {self.frame + 1} "
                                "and were removed: use a smaller h")
                 warnings.warn(self.status, RuntimeWarning, stacklevel=2)
@@ -414,7 +460,7 @@ class ParticleSystem:
                 self.hits += self.ground.apply(P.x, P.v)
         self.frame += 1
         # age in whole frames, so that death happens exactly at the lifetime
-        P.age[:] = (self.frame - P.born) * h
+        np.multiply(self.frame - P.born, h, out=P.age)
         # (3) death by age
         dead = P.age >= P.lifetime - 1e-9 * h
         death_info = None
@@ -424,9 +470,8 @@ class ParticleSystem:
             P.remove(dead)
         # (1)+(2) births with initial attributes
         self._emit(death_info)
-        # (5) render attributes over the life
-        self._update_render()
         self._update_state()
+        # (5) drawing: render_attributes() gives colour, opacity and size over the life
         return self
 
     def run(self, steps: int) -> "ParticleSystem":
@@ -446,11 +491,32 @@ class ParticleSystem:
                 frames.append(self.frame_data())
         return Recording(frames, self.h * every, self.blending, self.representation)
 
-    def frame_data(self) -> Frame:
-        """The current frame's render data (copies)."""
+    def render_attributes(self) -> tuple[np.ndarray, np.ndarray]:
+        """Colour with opacity (RGBA) and size of every live particle at its current age.
+
+        Render attributes over the life (绘制属性): with ``s = age / lifetime``,
+        ``colour = c_birth + (c_end − c_birth) s`` and
+        ``size = size_birth (1 + (size_end − 1) s)``, ``c_end`` and ``size_end`` being the
+        particle's emitter's. Computed when a frame is drawn, not in every step.
+
+        Returns
+        -------
+        rgba : ndarray, shape (n, 4)
+        size : ndarray, shape (n,)
+        """
         P = self.particles
-        return Frame(self.time, P.x.copy(), P.color.copy(), P.size.copy(), P.source.copy(),
-                     P.v.copy(), self.state)
+        s = np.clip(P.age / np.maximum(P.lifetime, 1e-300), 0.0, 1.0)
+        end_c, end_s = self._end_color[P.source], self._end_size[P.source]
+        rgba = P.color + (end_c - P.color) * s[:, None]
+        size = P.size * (1.0 + (end_s - 1.0) * s)
+        return rgba, size
+
+    def frame_data(self) -> Frame:
+        """The current frame's render data (copies; colour and size at the current age)."""
+        P = self.particles
+        rgba, size = self.render_attributes()
+        return Frame(self.time, P.x.copy(), rgba, size, P.source.copy(), P.v.copy(),
+                     self.state)
 
     # -- pieces of the cycle ----------------------------------------------------------------
 
@@ -482,15 +548,6 @@ class ParticleSystem:
             attrs = {k: v[alive] for k, v in attrs.items()}
         self.births += int(len(attrs["x"]))
         self.particles.add(attrs, born=self.frame, source=source)
-
-    def _update_render(self) -> None:
-        P = self.particles
-        if not P.n:
-            return
-        s = np.clip(P.age / np.maximum(P.lifetime, 1e-300), 0.0, 1.0)
-        end = self._end_color[P.source]
-        P.color[:] = P.color0 + (end - P.color0) * s[:, None]
-        P.size[:] = P.size0 * (1.0 + (self._end_size[P.source] - 1.0) * s)
 
     def _update_state(self) -> None:
         t, h = self.time, self.h
