@@ -464,7 +464,8 @@ def simulate(method: str, x0, v0, accel: Accel, h: float, steps: int) -> Traject
     status = "ok"
     with np.errstate(over="ignore", invalid="ignore"):
         for k in range(steps):
-            x, v, a = stepper(x, v, counted, h, a)
+            # arguments were checked above, and finiteness is checked after every step
+            x, v, a = stepper(x, v, counted, h, a, check=False)
             if not (np.all(np.isfinite(x)) and np.all(np.isfinite(v))):
                 status = f"diverged at step {k + 1}"
                 warnings.warn(

@@ -136,3 +136,21 @@ def test_count_bad_input():
         emission_count(lambda t: -1.0, 0.0, rng)
     with pytest.raises(TypeError, match=r"`mean\(t\)` must return a number"):
         emission_count(lambda t: "x", 0.0, rng)
+
+
+def test_expected_counts_is_the_brute_force_sum():
+    from scipy.special import ndtr
+
+    mean = lambda t: 5.0 + 3.0 * t  # noqa: E731
+    e = Emitter(mean=mean, variance=0.0, lifetime=0.35, lifetime_sd=0.1, start=0.2, stop=2.0)
+    ps = ParticleSystem(e, h=0.1, seed=0)
+    got = ps.expected_counts(30)
+    for k in (0, 3, 10, 25):
+        want = 0.0
+        for b in range(k + 1):
+            t = 0.1 * b
+            if 0.2 - 1e-12 <= t < 2.0 - 1e-12:
+                mu = emission_moments(mean(t), 0.0)[0]
+                want += mu * (1 - ndtr((0.1 * (k - b) - 0.35) / 0.1))
+        assert got[k] == pytest.approx(want, rel=1e-6, abs=1e-9)
+        assert ps.expected_count(k) == pytest.approx(got[k])

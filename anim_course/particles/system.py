@@ -290,7 +290,8 @@ class Recording:
     h: float
     blending: str
     representation: str
-    extent: tuple = field(default=None)
+    extent: tuple | None = None
+    ground: float | None = None
 
     @property
     def counts(self) -> np.ndarray:
@@ -489,7 +490,8 @@ class ParticleSystem:
             self.step()
             if k % every == 0:
                 frames.append(self.frame_data())
-        return Recording(frames, self.h * every, self.blending, self.representation)
+        return Recording(frames, self.h * every, self.blending, self.representation,
+                         ground=None if self.ground is None else self.ground.height)
 
     def render_attributes(self) -> tuple[np.ndarray, np.ndarray]:
         """Colour with opacity (RGBA) and size of every live particle at its current age.
@@ -584,17 +586,21 @@ class ParticleSystem:
         >>> round(ps.expected_count(10), 6)  # 12 per frame, 4 frames of life
         48.0
         """
+        k = check_int(frame, "frame", low=0)
+        return float(self.expected_counts(k + 1)[-1])
+
+    def expected_counts(self, n_frames: int) -> np.ndarray:
+        """:meth:`expected_count` for frames ``0 … n_frames − 1`` at once (an array)."""
         from scipy.special import ndtr
 
-        k = check_int(frame, "frame", low=0)
+        n = check_int(n_frames, "n_frames", low=1)
         h = self.h
-        b = np.arange(k + 1)
-        age = (k - b) * h
-        total = 0.0
+        tb = np.arange(n) * h
+        ages = np.arange(n) * h  # age of a particle born j frames ago
+        total = np.zeros(n)
         for e in self.emitters:
             if e.trigger != "time":
                 continue
-            tb = b * h
             act = (tb >= e.start - 1e-9 * h) & (tb < e.stop - 1e-9 * h)
             if e.burst:
                 first = np.flatnonzero(tb >= e.start - 1e-9 * h)
@@ -603,8 +609,9 @@ class ParticleSystem:
                     act[first[0]] = True
             mu = np.array([e.expected_count(t) if a else 0.0 for t, a in zip(tb, act)])
             if e.lifetime_sd > 0:
-                surv = 1.0 - ndtr((age + 1e-9 * h - e.lifetime) / e.lifetime_sd)
+                surv = 1.0 - ndtr((ages + 1e-9 * h - e.lifetime) / e.lifetime_sd)
             else:
-                surv = (age < e.lifetime - 1e-9 * h).astype(float)
-            total += float(np.sum(mu * surv))
+                surv = (ages < e.lifetime - 1e-9 * h).astype(float)
+            # E[N_k] = sum_b mu_b surv_{k-b}: a discrete convolution
+            total += np.convolve(mu, surv)[:n]
         return total

@@ -1,0 +1,447 @@
+"""Display code for lecture 06: integrator comparisons and particle-system panels.
+
+The only particle module that imports matplotlib, ipywidgets and pyvista. Every panel
+is built from :mod:`anim_course.ui` (``Explorer``, ``player``, ``animation_html``,
+``PyVistaPanel``) and has a kernel-free form (a static figure or a JavaScript
+animation).
+
+Rendering (绘制) follows the system's attributes: ``blending="alpha"`` draws
+translucent discs over a light background; ``"additive"`` imitates additive blending
+(加色混合) on a dark background with bright, low-opacity discs whose overlaps saturate
+towards white (matplotlib composites with alpha only, so this is an approximation);
+``representation="streaks"`` draws each particle as a short motion streak along its
+velocity.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import matplotlib
+from matplotlib.collections import LineCollection
+from matplotlib.figure import Figure
+
+from anim_course import integrators as I
+from anim_course import ui
+from anim_course.particles.presets import PRESETS
+from anim_course.particles.system import Frame, Recording
+
+__all__ = [
+    "METHOD_LABELS",
+    "METHOD_COLOURS",
+    "oscillator_problem",
+    "kepler_problem",
+    "energy_comparison_figure",
+    "convergence_figure",
+    "integrator_explorer",
+    "ParticleView",
+    "record_preset",
+    "particle_explorer",
+    "particles_animation",
+    "count_figure",
+    "pyvista_points",
+    "particles_plotter",
+]
+
+METHOD_LABELS = {
+    "explicit_euler": "explicit Euler (textbook)",
+    "symplectic_euler": "symplectic Euler (notes' explicit Euler)",
+    "velocity_verlet": "velocity Verlet",
+    "rk4": "RK4",
+}
+METHOD_STYLES = {"explicit_euler": "-", "symplectic_euler": "--", "velocity_verlet": "-",
+                 "rk4": "-"}
+METHOD_COLOURS = {"explicit_euler": "#d62728", "symplectic_euler": "#ff7f0e",
+                  "velocity_verlet": "#1f77b4", "rk4": "#2ca02c"}
+
+
+# ---------------------------------------------------------------------------------------
+# Integrators
+# ---------------------------------------------------------------------------------------
+
+
+def oscillator_problem(omega: float = 1.0):
+    """The harmonic oscillator x'' = −ω² x from (1, 0): (x0, v0, accel, energy, period)."""
+    acc = I.harmonic_accel(omega)
+    return (np.array([1.0]), np.array([0.0]), acc,
+            lambda x, v: I.harmonic_energy(x, v, omega), 2 * np.pi / omega)
+
+
+def kepler_problem(e: float = 0.5):
+    """A Kepler ellipse of eccentricity ``e`` (μ = 1): (x0, v0, accel, energy, period)."""
+    x0, v0, T = I.kepler_initial_state(1.0, 1.0, e)
+    return x0, v0, I.kepler_accel(1.0), lambda x, v: I.kepler_energy(x, v), T
+
+
+def _rel_energy_error(E):
+    """|E − E₀| / |E₀|, floored at 1e-16 so that it can be drawn on a log axis."""
+    return np.maximum(np.abs(E - E[0]) / abs(E[0]), 1e-16)
+
+
+def _run_all(problem, h, periods):
+    x0, v0, acc, energy, T = problem
+    steps = max(1, int(round(periods * T / h)))
+    out = {}
+    import warnings
+
+    for m in I.METHODS:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            traj = I.simulate(m, x0, v0, acc, h, steps)
+        E = energy(traj.x, traj.v)
+        out[m] = (traj, E)
+    return out
+
+
+def energy_comparison_figure(h_oscillator: float = 0.2, h_kepler: float = 0.05,
+                             periods: float = 10.0, eccentricity: float = 0.5) -> Figure:
+    """Energy over time (relative error) of the four methods on both test problems."""
+    with matplotlib.rc_context(ui.STYLE):
+        fig = Figure(figsize=(10, 3.8), layout="constrained")
+        axes = fig.subplots(1, 2)
+    for ax, prob, h, title in [
+        (axes[0], oscillator_problem(), h_oscillator, f"harmonic oscillator, h = {h_oscillator:g}"),
+        (axes[1], kepler_problem(eccentricity), h_kepler,
+         f"Kepler orbit e = {eccentricity:g}, h = {h_kepler:g}"),
+    ]:
+        res = _run_all(prob, h, periods)
+        T = prob[4]
+        for m, (traj, E) in res.items():
+            ax.semilogy(traj.t / T, _rel_energy_error(E), color=METHOD_COLOURS[m],
+                        label=METHOD_LABELS[m], lw=1.3, ls=METHOD_STYLES[m])
+        ax.set_ylim(1e-9, None)
+        ax.set_xlabel("time / period")
+        ax.set_ylabel("|E − E₀| / |E₀|")
+        ax.set_title(title)
+    axes[0].legend(fontsize=8, loc="upper left")
+    return fig
+
+
+def convergence_figure(ns=(10, 20, 40, 80, 160, 320), T: float = 1.0) -> Figure:
+    """Log–log global error against h on the oscillator, with the measured orders."""
+    with matplotlib.rc_context(ui.STYLE):
+        fig = Figure(figsize=(6, 4.2), layout="constrained")
+        ax = fig.subplots()
+    hs = T / np.asarray(ns, float)
+    for m in I.METHODS:
+        errs, p = I.convergence_study(m, hs, T=T)
+        ax.loglog(hs, errs, "s--" if m == "symplectic_euler" else "o-",
+                  color=METHOD_COLOURS[m], mfc="none" if m == "symplectic_euler" else None,
+                  ms=8 if m == "symplectic_euler" else 5,
+                  label=f"{METHOD_LABELS[m]}: slope {p:.2f}")
+    for order, y0 in ((1, 0.3), (2, 0.03), (4, 1e-4)):
+        ax.loglog(hs, y0 * (hs / hs[0]) ** order, ":", color="grey", lw=1)
+        ax.annotate(f"$h^{order}$", (hs[0], y0), fontsize=9, color="grey", xytext=(4, 0),
+                    textcoords="offset points", va="center")
+    ax.set_xlabel("step h")
+    ax.set_ylabel("global error at t = 1")
+    ax.set_title("order of accuracy: error ∝ h^p")
+    ax.legend(fontsize=8, loc="lower right")
+    return fig
+
+
+def integrator_explorer(problem: str = "oscillator", *, h: float = 0.1,
+                        method: str = "velocity_verlet", periods: float = 5.0) -> ui.Explorer:
+    """An h slider and a method choice on the oscillator (phase plane) or a Kepler orbit.
+
+    Left: the trajectory (phase plane x–v for the oscillator, the orbit for Kepler)
+    with the exact one dashed. Right: the relative energy error over time, with the
+    other methods in grey for comparison. Readout: energy error, force evaluations,
+    status (a blow-up is reported in red).
+    """
+    ui_problem = ui.dropdown("problem", {"harmonic oscillator": "oscillator",
+                                         "Kepler orbit (e = 0.5)": "kepler"}, problem)
+    controls = {
+        "problem": ui_problem,
+        "method": ui.dropdown("method", {v: k for k, v in METHOD_LABELS.items()}, method),
+        "h": ui.slider("h", 0.005, 0.5, 0.05, h, log=True, continuous=False),
+        "periods": ui.slider("periods", 1, 50, 1, periods, continuous=False),
+    }
+    panel, (ax0, ax1) = ui.figure_panel(1, 2, figsize=(10, 4))
+    path, = ax0.plot([], [], color="#1f77b4", lw=1.2)
+    exact, = ax0.plot([], [], "k--", lw=0.8, label="exact")
+    start, = ax0.plot([], [], "ko", ms=4)
+    others = {m: ax1.plot([], [], color="0.8", lw=1)[0] for m in I.METHODS}
+    energy, = ax1.plot([], [], color="#1f77b4", lw=1.5)
+    ax1.set_yscale("log")
+    ax1.set_xlabel("time / period")
+    ax1.set_ylabel("|E − E₀| / |E₀|")
+    ax0.set_aspect("equal", adjustable="box")
+
+    def update(problem, method, h, periods):
+        prob = oscillator_problem() if problem == "oscillator" else kepler_problem(0.5)
+        res = _run_all(prob, h, periods)
+        T = prob[4]
+        traj, E = res[method]
+        if problem == "oscillator":
+            xs, ys = traj.x[:, 0], traj.v[:, 0]
+            tt = np.linspace(0, 2 * np.pi, 200)
+            exact.set_data(np.cos(tt), -np.sin(tt))
+            ax0.set_xlabel("x")
+            ax0.set_ylabel("v")
+            ax0.set_title(f"phase plane: {METHOD_LABELS[method]}")
+        else:
+            xs, ys = traj.x[:, 0], traj.x[:, 1]
+            a, e = 2.0, 0.5
+            th = np.linspace(0, 2 * np.pi, 300)
+            r = a * (1 - e * e) / (1 + e * np.cos(th))
+            exact.set_data(r * np.cos(th), r * np.sin(th))
+            ax0.set_xlabel("x")
+            ax0.set_ylabel("y")
+            ax0.set_title(f"orbit: {METHOD_LABELS[method]}")
+        far = ~(np.hypot(xs, ys) < 6.0)  # hide what flew away (or became NaN)
+        path.set_data(np.where(far, np.nan, xs), np.where(far, np.nan, ys))
+        start.set_data([xs[0]], [ys[0]])
+        if problem == "oscillator":
+            ax0.set_xlim(-2.2, 2.2)
+            ax0.set_ylim(-2.2, 2.2)
+        else:
+            ax0.set_xlim(-5.0, 2.5)
+            ax0.set_ylim(-3.2, 3.2)
+        for m, line in others.items():
+            tr, Em = res[m]
+            line.set_data(tr.t / T, _rel_energy_error(Em))
+        energy.set_data(traj.t / T, _rel_energy_error(E))
+        ax1.set_title("energy error; grey: the other methods")
+        ax1.relim()
+        ax1.autoscale_view()
+        ax1.set_ylim(1e-9, min(1e6, max(1.0, ax1.get_ylim()[1])))
+        rel = (E - E[0]) / abs(E[0])
+        diag = {
+            "steps": traj.x.shape[0] - 1,
+            "force evaluations": traj.force_evaluations,
+            "max |ΔE|/|E₀|": float(np.nanmax(np.abs(rel))) if np.any(np.isfinite(rel)) else "inf",
+            "final ΔE/|E₀|": float(rel[np.isfinite(rel)][-1]),
+        }
+        if not traj.ok:
+            diag["warning"] = f"{traj.status}: the method is unstable at this h"
+        return diag
+
+    return ui.Explorer(update, controls, panel)
+
+
+# ---------------------------------------------------------------------------------------
+# Particles
+# ---------------------------------------------------------------------------------------
+
+
+def _axes_style(ax, blending: str, extent):
+    dark = blending == "additive"
+    ax.set_facecolor("#05050f" if dark else "#eef3fb")
+    ax.set_xlim(extent[0], extent[1])
+    ax.set_ylim(extent[2], extent[3])
+    ax.set_aspect("equal")
+    ax.grid(False)
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+class ParticleView:
+    """Artists that draw one frame of a 2D particle system; :meth:`draw` updates them in place.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    blending : {"alpha", "additive"}
+    representation : {"points", "discs", "streaks"}
+    extent : (xmin, xmax, ymin, ymax)
+    ground : float or None
+        Height of a ground line to draw.
+    streak : float
+        Length of a streak in seconds of motion.
+    """
+
+    def __init__(self, ax, blending="alpha", representation="discs",
+                 extent=(-4, 4, -0.3, 7), ground=None, streak=0.05):
+        self.ax = ax
+        self.blending = blending
+        self.representation = representation
+        self.streak = streak
+        _axes_style(ax, blending, extent)
+        if ground is not None:
+            ax.axhspan(extent[2], ground, color="#3b3b3b" if blending == "additive" else "#b9a27a",
+                       zorder=0)
+        self.scatter = ax.scatter(np.zeros(0), np.zeros(0), s=np.zeros(0), linewidths=0,
+                                  zorder=2)
+        self.lines = LineCollection([], zorder=3, linewidths=1.5)
+        ax.add_collection(self.lines)
+        self.text = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", fontsize=9,
+                            color="w" if blending == "additive" else "k")
+
+    def draw(self, frame: Frame) -> None:
+        x = frame.x[:, :2] if frame.x.shape[1] == 2 else frame.x[:, [0, 2]]
+        rgba = frame.color.copy()
+        if self.blending == "additive":
+            # additive-like: bright colours, opacity scaled down so overlaps build up
+            rgba[:, :3] = np.clip(rgba[:, :3] * 1.2 + 0.1, 0, 1)
+            rgba[:, 3] *= 0.55
+        if self.representation == "streaks":
+            v = frame.v[:, :2] if frame.v.shape[1] == 2 else frame.v[:, [0, 2]]
+            segs = np.stack([x - v * self.streak, x], axis=1)
+            self.lines.set_segments(segs)
+            self.lines.set_color(rgba)
+            self.lines.set_linewidths(np.clip(frame.size / 4, 0.5, 3))
+            self.scatter.set_offsets(x)
+            self.scatter.set_sizes(np.clip(frame.size, 0, None) * 0.6)
+            self.scatter.set_facecolors(rgba)
+        else:
+            self.lines.set_segments([])
+            self.scatter.set_offsets(x if len(x) else np.zeros((0, 2)))
+            s = frame.size if self.representation == "discs" else np.full(len(x), 4.0)
+            self.scatter.set_sizes(np.clip(s, 0, None))
+            self.scatter.set_facecolors(rgba)
+        self.text.set_text(f"t = {frame.t:.2f} s   particles: {frame.count}   "
+                           f"state: {frame.state}")
+
+
+_EXTENTS = {"fountain": (-4.5, 4.5, -0.4, 6.0), "fire": (-2.0, 2.0, -0.2, 3.5),
+            "smoke": (-2.0, 6.0, 0.0, 6.0), "explosion": (-6, 6, -0.4, 7.5),
+            "fireworks": (-9, 9, -0.3, 12)}
+
+
+def record_preset(name: str, steps: int = 90, *, every: int = 1, **params) -> Recording:
+    """Build the preset ``name`` with ``params``, run ``steps`` frames, return the recording."""
+    ps = PRESETS[name](**params)
+    rec = ps.record(steps, every=every)
+    rec.extent = _EXTENTS.get(name, (-5, 5, -0.5, 8))
+    return rec
+
+
+def count_figure(recordings: dict, *, expected: dict | None = None) -> Figure:
+    """Live particle count over time for several recordings (and expected counts, dashed)."""
+    with matplotlib.rc_context(ui.STYLE):
+        fig = Figure(figsize=(6.5, 3.2), layout="constrained")
+        ax = fig.subplots()
+    for name, rec in recordings.items():
+        ax.plot(rec.t, rec.counts, label=name)
+        if expected and name in expected:
+            ax.plot(rec.t, expected[name], "k--", lw=0.8, label=f"{name}: expected")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("live particles")
+    ax.legend(fontsize=8)
+    return fig
+
+
+_SLIDERS = {
+    # preset: {param: (label, low, high, step, default)}
+    "fountain": {"mean": ("mean / frame", 0, 120, 1, 40), "variance": ("variance", 0, 400, 1, 16),
+                 "lifetime": ("lifetime (s)", 0.2, 4, 0.1, 2.0),
+                 "gravity": ("gravity g", 0, 20, 0.5, 9.81), "wind": ("wind", -4, 4, 0.25, 0.0),
+                 "restitution": ("restitution", 0, 1, 0.05, 0.4)},
+    "fire": {"mean": ("mean / frame", 0, 150, 1, 60), "variance": ("variance", 0, 400, 1, 25),
+             "lifetime": ("lifetime (s)", 0.2, 2, 0.05, 0.8),
+             "buoyancy": ("buoyancy", 0, 10, 0.25, 4.0), "wind": ("wind", -3, 3, 0.25, 0.0),
+             "swirl": ("vortex", -3, 3, 0.25, 0.0)},
+    "smoke": {"mean": ("mean / frame", 0, 60, 1, 15), "variance": ("variance", 0, 100, 1, 9),
+              "lifetime": ("lifetime (s)", 0.5, 6, 0.1, 3.0),
+              "buoyancy": ("buoyancy", 0, 4, 0.1, 1.0), "wind": ("wind", -2, 3, 0.1, 0.6)},
+    "explosion": {"count": ("burst mean", 0, 2000, 10, 500),
+                  "variance": ("burst variance", 0, 10000, 50, 400),
+                  "lifetime": ("lifetime (s)", 0.3, 3, 0.1, 1.5),
+                  "speed": ("speed", 1, 15, 0.5, 8.0), "gravity": ("gravity g", 0, 20, 0.5, 9.81),
+                  "drag": ("drag", 0, 3, 0.1, 0.6)},
+    "fireworks": {"rockets": ("rockets / frame", 0.0, 0.5, 0.01, 0.08),
+                  "sparks": ("sparks mean", 0, 300, 5, 80),
+                  "variance": ("sparks variance", 0, 2000, 10, 400),
+                  "lifetime": ("spark life (s)", 0.3, 3, 0.1, 1.4),
+                  "gravity": ("gravity g", 0, 20, 0.5, 9.81), "drag": ("drag", 0, 2, 0.1, 0.5)},
+}
+
+
+def particle_explorer(name: str = "fountain", *, steps: int = 90, seed: int = 0,
+                      **defaults) -> ui.Explorer:
+    """Sliders for a preset's emission (mean, variance), lifetime and forces, plus Play.
+
+    The simulation reruns only when a parameter slider is released; the Play button and
+    the frame slider then scrub the recorded frames. The readout shows the live count
+    (实时粒子数), the births so far and the system's state; the small plot below the
+    scene is the count over time with the current frame marked.
+    """
+    if name not in _SLIDERS:
+        raise ValueError(f"`name` must be one of {sorted(_SLIDERS)}; got {name!r}")
+    spec = _SLIDERS[name]
+    controls = {}
+    for key, (label, lo, hi, st, default) in spec.items():
+        controls[key] = ui.slider(label, lo, hi, st, defaults.get(key, default), continuous=False)
+    controls["seed"] = ui.int_slider("seed", 0, 20, seed, continuous=False)
+    play_box, frame = ui.player(steps + 1, interval=60)
+    controls["frame"] = frame
+    panel, (ax, axc) = ui.figure_panel(2, 1, figsize=(6.4, 6.2),
+                                       gridspec_kw={"height_ratios": [4, 1]})
+    cache = {}
+
+    def get(params):
+        key = tuple(sorted(params.items()))
+        if cache.get("key") != key:
+            cache["key"] = key
+            cache["rec"] = record_preset(name, steps, **params)
+            cache["view"] = None
+        return cache["rec"]
+
+    count_line, = axc.plot([], [], color="#444")
+    marker, = axc.plot([], [], "o", color="#d62728", ms=5)
+    axc.set_xlabel("t (s)")
+    axc.set_ylabel("count")
+
+    def update(frame, seed, **params):
+        rec = get({**params, "seed": seed})
+        if cache.get("view") is None:
+            ax.clear()
+            cache["view"] = ParticleView(ax, rec.blending, rec.representation, rec.extent,
+                                         ground=rec.ground)
+            count_line.set_data(rec.t, rec.counts)
+            axc.set_xlim(0, rec.t[-1])
+            axc.set_ylim(0, max(10, rec.counts.max() * 1.1))
+        k = min(int(frame), len(rec) - 1)
+        fr = rec[k]
+        cache["view"].draw(fr)
+        marker.set_data([fr.t], [fr.count])
+        return {"t (s)": round(fr.t, 3), "live particles": fr.count,
+                "max live": int(rec.counts.max()), "state": fr.state}
+
+    ex = ui.Explorer(update, controls, panel)
+    # the frame slider sits with its Play button, not among the parameter sliders
+    ex.controls_box.children = tuple(w for w in ex.controls_box.children if w is not frame)
+    ex.widget.children = (ex.controls_box, play_box, *ex.widget.children[1:])
+    ex.play = play_box.children[0]
+    ex.frame = frame
+    return ex
+
+
+def particles_animation(rec: Recording, *, max_frames: int = 45, figsize=(5.0, 4.2),
+                        title: str = ""):
+    """A kernel-free JavaScript animation of a recording (at most ``max_frames`` frames)."""
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=figsize, layout="constrained")
+    ax = fig.add_subplot()
+    view = ParticleView(ax, rec.blending, rec.representation, rec.extent or (-5, 5, -0.5, 8),
+                        ground=rec.ground)
+    if title:
+        ax.set_title(title)
+    return ui.animation_html(fig, lambda i: view.draw(rec[i]), len(rec), interval=1000 * rec.h,
+                             max_frames=max_frames, dpi=60)
+
+
+def pyvista_points(frame: Frame):
+    """A ``pyvista.PolyData`` of a 3D frame's particles with RGBA colours as point data."""
+    import pyvista as pv
+
+    cloud = pv.PolyData(np.asarray(frame.x, float))
+    cloud["rgba"] = (np.clip(frame.color, 0, 1) * 255).astype(np.uint8)
+    cloud["size"] = frame.size
+    return cloud
+
+
+def particles_plotter(frame: Frame, plotter=None, *, point_size: float = 6.0):
+    """Draw a 3D frame with PyVista (points as spheres, a ground disc); returns the plotter."""
+    import pyvista as pv
+
+    pl = plotter if plotter is not None else pv.Plotter(off_screen=True, window_size=(480, 400))
+    pl.add_mesh(pv.Disc(center=(0, 0, 0), inner=0, outer=4, normal=(0, 0, 1), c_res=48),
+                color="#b9a27a", name="ground")
+    if frame.count:
+        pl.add_mesh(pyvista_points(frame), scalars="rgba", rgba=True, point_size=point_size,
+                    render_points_as_spheres=True, name="particles")
+    pl.set_background("#eef3fb")
+    pl.camera_position = [(13, -13, 7), (0, 0, 1.5), (0, 0, 1)]
+    return pl
