@@ -425,11 +425,11 @@ class ParticleSystem:
         # The notes' explicit Euler (= integrators.symplectic_euler_step), written in place
         # on the particle arrays so that a frame allocates no large temporaries:
         P = self.particles
-        tmp = self._scratch(P.n)
-        a = self.accelerations(P.x, P.v, out=tmp)  # a^{t+h} = M^{-1} f^t
         x, v = P.x, P.v
-        a *= h
-        v += a  # v^{t+h} = v^t + h a^{t+h}
+        tmp = self._scratch(P.n)
+        f = accumulate(self.forces, x, v, P.m, self.time, out=P.f, tmp=tmp)  # f^t
+        np.multiply(f, (h / P.m)[:, None], out=tmp)  # h a^{t+h} = h M^{-1} f^t
+        v += tmp  # v^{t+h} = v^t + h a^{t+h}
         np.multiply(v, h, out=tmp)
         x += tmp  # x^{t+h} = x^t + h v^{t+h}
 
@@ -449,8 +449,10 @@ class ParticleSystem:
                     P.v[:] = v1
             x1, v1 = P.x, P.v
             # a sum is finite only if every term is: a cheap test, the full one on failure
+            # (in symplectic Euler x^{t+h} = x^t + h v^{t+h}: a bad v makes a bad x)
             bad = None
-            if not np.isfinite(x1.sum() + v1.sum()):
+            quick = x1.sum() if self.method == "symplectic_euler" else x1.sum() + v1.sum()
+            if not np.isfinite(quick):
                 bad = ~(np.isfinite(x1).all(axis=1) & np.isfinite(v1).all(axis=1))
             if bad is not None and bad.any():
                 self.status = (f"{int(bad.sum())} particle(s) blew up at frame {self.frame + 1} "
