@@ -1,0 +1,69 @@
+"""Display panels of lecture 06: they build, react to their controls and report honestly."""
+
+import numpy as np
+import pytest
+
+matplotlib = pytest.importorskip("matplotlib")
+matplotlib.use("Agg")
+
+from anim_course.particles import widgets as W  # noqa: E402
+
+
+def test_particle_explorer_counts_and_scrubs():
+    ex = W.particle_explorer("fountain", steps=20)
+    assert ex.last_error is None
+    ex.set(frame=15)
+    assert "live particles" in ex.readout.widget.value
+    rec = W.record_preset("fountain", 20)
+    assert f"<code>{rec[15].count}</code>" in ex.readout.widget.value
+    assert ex.panels[0].png()[:4] == b"\x89PNG"
+    ex.set(mean=0.0, variance=0.0)  # no emission: an empty scene, no error
+    assert ex.last_error is None and "<code>0</code>" in ex.readout.widget.value
+
+
+@pytest.mark.parametrize("name", ["fire", "smoke", "explosion", "fireworks"])
+def test_every_preset_explorer_builds(name):
+    ex = W.particle_explorer(name, steps=12)
+    ex.set(frame=10)
+    assert ex.last_error is None
+
+
+def test_particle_view_draws_every_particle():
+    import matplotlib.pyplot as plt
+
+    rec = W.record_preset("explosion", 5)
+    fig, ax = plt.subplots()
+    v = W.ParticleView(ax, rec.blending, rec.representation, rec.extent, ground=0.0)
+    v.draw(rec[3])
+    assert v.scatter.get_offsets().shape == (rec[3].count, 2)
+    assert len(v.lines.get_segments()) == rec[3].count  # streaks
+    plt.close(fig)
+
+
+def test_integrator_explorer_reports_force_evaluations():
+    ex = W.integrator_explorer(h=0.1, method="rk4", periods=1)
+    assert ex.last_error is None
+    steps = int(round(2 * np.pi / 0.1))
+    assert f"<code>{4 * steps}</code>" in ex.readout.widget.value
+    ex.set(method="velocity_verlet")
+    assert f"<code>{steps + 1}</code>" in ex.readout.widget.value
+    ex.set(problem="kepler", method="explicit_euler", h=0.2)
+    assert ex.last_error is None
+
+
+def test_static_figures_and_animation():
+    fig = W.convergence_figure(ns=(10, 20, 40))
+    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert any("RK4: slope" in s for s in labels)
+    html = W.particles_animation(W.record_preset("fountain", 30), max_frames=6)
+    assert "<script" in html.data
+
+
+def test_pyvista_points():
+    pv = pytest.importorskip("pyvista")
+    from anim_course.particles import fountain
+
+    fr = fountain(dim=3, seed=0).run(10).frame_data()
+    cloud = W.pyvista_points(fr)
+    assert isinstance(cloud, pv.PolyData) and cloud.n_points == fr.count
+    assert cloud["rgba"].shape == (fr.count, 4)
