@@ -154,3 +154,13 @@ def test_expected_counts_is_the_brute_force_sum():
                 want += mu * (1 - ndtr((0.1 * (k - b) - 0.35) / 0.1))
         assert got[k] == pytest.approx(want, rel=1e-6, abs=1e-9)
         assert ps.expected_count(k) == pytest.approx(got[k])
+
+
+def test_vectorised_counts_match_the_scalar_draws():
+    a = emission_count(12.0, 5.0, np.random.default_rng(9), size=2000)
+    b = np.array([emission_count(12.0, 5.0, rng) for rng in [np.random.default_rng(9)]
+                  for _ in range(1)])
+    assert a.dtype == np.int64 and a.shape == (2000,)
+    assert a[0] == b[0]  # the same first draw from the same seed
+    m, v = emission_moments(12.0, 5.0)
+    assert abs(a.mean() - m) < 4 * np.sqrt(v / a.size)

@@ -75,7 +75,7 @@ def _rate(value, name: str, t: float) -> float:
 
 
 def emission_count(mean: Rate, variance: Rate | None, rng: np.random.Generator, t: float = 0.0,
-                   distribution: str = "normal") -> int:
+                   distribution: str = "normal", size: int | None = None):
     """Number of particles born in one frame: a controlled random process (受控随机过程).
 
     Parameters
@@ -91,11 +91,13 @@ def emission_count(mean: Rate, variance: Rate | None, rng: np.random.Generator, 
         The time at which ``mean``/``variance`` are evaluated.
     distribution : {"normal", "uniform", "poisson"}
         The count's distribution (see the module docstring).
+    size : int, optional
+        Draw this many independent frames at once (all at time ``t``).
 
     Returns
     -------
-    int
-        The count, >= 0.
+    int or ndarray of int
+        The count (>= 0), or ``size`` counts.
 
     Raises
     ------
@@ -114,6 +116,8 @@ def emission_count(mean: Rate, variance: Rate | None, rng: np.random.Generator, 
     5
     >>> emission_count(lambda t: 10.0 * t, 0.0, rng, t=0.5)
     5
+    >>> emission_count(3.0, None, rng, distribution="poisson", size=4).shape
+    (4,)
     """
     check_choice(distribution, "distribution", DISTRIBUTIONS)
     mu = _rate(mean, "mean", t)
@@ -124,13 +128,15 @@ def emission_count(mean: Rate, variance: Rate | None, rng: np.random.Generator, 
                 f"`variance` of a Poisson count equals its mean ({mu:g}); got {var:g}. "
                 "Use distribution='normal' for another variance"
             )
-        return int(rng.poisson(mu))
+        n = rng.poisson(mu, size)
+        return int(n) if size is None else n.astype(np.int64)
     sigma = np.sqrt(var or 0.0)
     if distribution == "normal":
-        y = mu + sigma * rng.standard_normal()
+        y = mu + sigma * rng.standard_normal(size)
     else:  # Reeves: MeanParts + Rand() * VarParts, Rand in [-1, 1]
-        y = mu + np.sqrt(3.0) * sigma * rng.uniform(-1.0, 1.0)
-    return int(max(0, np.floor(y + 0.5)))
+        y = mu + np.sqrt(3.0) * sigma * rng.uniform(-1.0, 1.0, size)
+    n = np.maximum(0, np.floor(np.asarray(y) + 0.5))  # round half up, never negative
+    return int(n) if size is None else n.astype(np.int64)
 
 
 def emission_moments(mean: float, variance: float | None = None,

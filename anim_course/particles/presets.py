@@ -75,7 +75,7 @@ def fountain(mean: float = 40.0, variance: float = 16.0, lifetime: float = 2.0, 
     if wind:
         forces.append(Wind(_vec(dim, check_scalar(wind, "wind")), k=0.3, gust=0.3))
     e = Emitter(position=_vec(dim, 0.0, 0.05), mean=mean, variance=variance,
-                shape="disc" if dim == 2 else "disc", size=0.05, direction=_up(dim),
+                shape="disc", size=0.05, direction=_up(dim),
                 spread=spread, speed=speed, speed_sd=0.05 * speed, lifetime=lifetime,
                 lifetime_sd=0.1 * lifetime, size_start=6.0, size_sd=1.0, size_end=0.6,
                 color=(0.35, 0.6, 1.0, 0.9), color_sd=0.06, color_end=(0.8, 0.9, 1.0, 0.0),

@@ -65,13 +65,14 @@ import numpy as np
 
 from anim_course import integrators
 from anim_course._checks import (
+    as_array,
     check_choice,
     check_int,
     check_positive,
     check_scalar,
     describe,
 )
-from anim_course.particles.emitters import Emitter, check_emitter
+from anim_course.particles.emitters import Emitter, check_emitter, emission_count
 from anim_course.particles.forces import Force, accumulate
 
 __all__ = [
@@ -378,7 +379,7 @@ class ParticleSystem:
             raise TypeError(f"`ground` must be a Ground or None, got {describe(ground)}")
         self.ground = ground
         self.position = (np.zeros(self.dim) if position is None
-                         else np.asarray(position, dtype=float).reshape(self.dim))
+                         else as_array(position, "position", shape=(self.dim,)))
         self.method = check_choice(method, "method", integrators.METHODS)
         self.blending = check_choice(blending, "blending", BLENDINGS)
         self.representation = check_choice(representation, "representation", REPRESENTATIONS)
@@ -539,7 +540,8 @@ class ParticleSystem:
                 parents = src == e.parent
                 if not parents.any():
                     continue
-                counts = np.array([e.count(self.rng, t) for _ in range(int(parents.sum()))])
+                counts = emission_count(e.mean, e.variance, self.rng, t, e.distribution,
+                                        size=int(parents.sum()))  # one burst per parent
                 total = int(counts.sum())
                 if total:
                     at = np.repeat(px[parents], counts, axis=0)

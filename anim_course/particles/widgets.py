@@ -40,6 +40,7 @@ __all__ = [
     "count_figure",
     "pyvista_points",
     "particles_plotter",
+    "particles_3d_explorer",
 ]
 
 METHOD_LABELS = {
@@ -445,3 +446,28 @@ def particles_plotter(frame: Frame, plotter=None, *, point_size: float = 6.0):
     pl.set_background("#eef3fb")
     pl.camera_position = [(13, -13, 7), (0, 0, 1.5), (0, 0, 1)]
     return pl
+
+
+def particles_3d_explorer(rec: Recording, *, window_size=(480, 400)) -> ui.Explorer:
+    """Play a recorded 3D run in a PyVista panel (off-screen rendering into an image).
+
+    For free rotation of one frame, show ``particles_plotter(frame)`` with
+    :func:`anim_course.ui.show`.
+    """
+    if rec[0].x.shape[1] != 3:
+        raise ValueError("`rec` must be a recording of a 3D system (dim=3)")
+    panel = ui.PyVistaPanel(window_size=window_size)
+    play_box, frame = ui.player(len(rec), interval=80)
+
+    def update(frame):
+        fr = rec[min(int(frame), len(rec) - 1)]
+        if fr.count == 0:
+            panel.plotter.remove_actor("particles")
+        particles_plotter(fr, panel.plotter)
+        return {"t (s)": round(fr.t, 3), "live particles": fr.count, "state": fr.state}
+
+    ex = ui.Explorer(update, {"frame": frame}, panel)
+    ex.controls_box.children = ()
+    ex.widget.children = (play_box, *ex.widget.children[1:])
+    ex.frame = frame
+    return ex
