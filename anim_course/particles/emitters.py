@@ -355,8 +355,8 @@ class Emitter:
     trigger: str = "time"
     parent: int = 0
     name: str = ""
-    _fired: bool = field(default=False, repr=False)
-    _fired_at: float = field(default=-np.inf, repr=False)
+    _fired: bool = field(default=False, repr=False, init=False)
+    _fired_at: float = field(default=-np.inf, repr=False, init=False)
 
     def __post_init__(self):
         self.position = as_array(self.position, "position", ndim=1)
@@ -416,6 +416,13 @@ class Emitter:
 
         ``at`` (shape ``(n, d)``) overrides the emission shape's centre per particle
         (bursts at parents' death positions); ``parent_v`` is added times ``inherit``.
+
+        Examples
+        --------
+        >>> e = Emitter(position=(0.0, 1.0), speed=2.0, spread=0.0, lifetime=3.0)
+        >>> a = e.sample(2, np.random.default_rng(0), origin=(0.0, 0.0))
+        >>> a["x"].tolist(), a["v"].round(12).tolist(), a["lifetime"].tolist()
+        ([[0.0, 1.0], [0.0, 1.0]], [[0.0, 2.0], [0.0, 2.0]], [3.0, 3.0])
         """
         d = self.dim
         origin = np.asarray(origin, dtype=float)

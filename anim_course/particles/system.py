@@ -250,7 +250,14 @@ class Ground:
         self.axis = check_int(self.axis, "axis", low=-3, high=2)
 
     def apply(self, x: np.ndarray, v: np.ndarray) -> int:
-        """Resolve collisions in place; returns how many particles hit the ground."""
+        """Resolve collisions in place; returns how many particles hit the ground.
+
+        Examples
+        --------
+        >>> x, v = np.array([[0.0, -0.2]]), np.array([[1.0, -4.0]])
+        >>> Ground(0.0, restitution=0.5).apply(x, v), x.tolist(), v.tolist()
+        (1, [[0.0, 0.1]], [[1.0, 2.0]])
+        """
         ax = self.axis % x.shape[1]
         below = x[:, ax] < self.height
         if not np.any(below):
@@ -435,7 +442,15 @@ class ParticleSystem:
         x += tmp  # x^{t+h} = x^t + h v^{t+h}
 
     def step(self) -> "ParticleSystem":
-        """Advance one frame (see the module docstring for the order); returns self."""
+        """Advance one frame (see the module docstring for the order); returns self.
+
+        Examples
+        --------
+        >>> from anim_course.particles import Emitter
+        >>> ps = ParticleSystem(Emitter(mean=3.0, lifetime=0.2), h=0.1, seed=0)
+        >>> [ps.count] + [ps.step().count for _ in range(3)]  # born 3 a frame, 2 frames of life
+        [3, 6, 6, 6]
+        """
         P = self.particles
         h = self.h
         if P.n:
@@ -508,6 +523,16 @@ class ParticleSystem:
         -------
         rgba : ndarray, shape (n, 4)
         size : ndarray, shape (n,)
+
+        Examples
+        --------
+        >>> from anim_course.particles import Emitter
+        >>> e = Emitter(mean=1.0, lifetime=1.0, color=(1, 1, 1, 1), color_end=(1, 1, 1, 0),
+        ...             size_start=4.0, size_end=0.5, burst=True)
+        >>> ps = ParticleSystem(e, h=0.25, seed=0).run(2)   # age 0.5 = half its life
+        >>> rgba, size = ps.render_attributes()
+        >>> rgba[0].tolist(), size.tolist()
+        ([1.0, 1.0, 1.0, 0.5], [3.0])
         """
         P = self.particles
         s = np.clip(P.age / np.maximum(P.lifetime, 1e-300), 0.0, 1.0)
