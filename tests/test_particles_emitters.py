@@ -164,3 +164,12 @@ def test_vectorised_counts_match_the_scalar_draws():
     assert a[0] == b[0]  # the same first draw from the same seed
     m, v = emission_moments(12.0, 5.0)
     assert abs(a.mean() - m) < 4 * np.sqrt(v / a.size)
+
+
+def test_emitter_direction_defaults_to_up_and_must_match_the_dimension():
+    assert Emitter(position=(0, 0, 0)).direction.tolist() == [0.0, 0.0, 1.0]
+    assert Emitter(position=(0, 0)).direction.tolist() == [0.0, 1.0]
+    with pytest.raises(ValueError, match="`direction` must be a non-zero 3D vector"):
+        Emitter(position=(0, 0, 0), direction=(0, 1))
+    with pytest.raises(ValueError, match="`position` must be a 2D or 3D point"):
+        Emitter(position=(0, 0, 0, 0))

@@ -295,7 +295,8 @@ class Emitter:
     shape, size, end : see :func:`sample_shape`
         The region new particles start in.
     direction, spread : see :func:`sample_cone`
-        The velocity cone (half-angle ``spread`` in radians).
+        The velocity cone (half-angle ``spread`` in radians); ``direction`` defaults to
+        "up", the last axis.
     speed, speed_sd : float
         Mean and standard deviation of the initial speed.
     inherit : float
@@ -334,7 +335,7 @@ class Emitter:
     shape: str = "point"
     size: float = 0.0
     end: tuple | None = None
-    direction: tuple = (0.0, 1.0)
+    direction: tuple | None = None
     spread: float = 0.2
     speed: float = 5.0
     speed_sd: float = 0.0
@@ -360,6 +361,17 @@ class Emitter:
 
     def __post_init__(self):
         self.position = as_array(self.position, "position", ndim=1)
+        d = self.position.shape[0]
+        if d not in (2, 3):
+            raise ValueError(f"`position` must be a 2D or 3D point, got {d} components")
+        if self.direction is None:
+            self.direction = np.eye(d)[-1]
+        self.direction = as_array(self.direction, "direction", ndim=1)
+        if self.direction.shape[0] != d or not np.any(self.direction):
+            raise ValueError(f"`direction` must be a non-zero {d}D vector like `position`, "
+                             f"got {self.direction.tolist()}")
+        if self.end is not None:
+            self.end = as_array(self.end, "end", shape=(d,))
         if not callable(self.mean):
             check_scalar(self.mean, "mean", low=0.0)
         if self.variance is not None and not callable(self.variance):
