@@ -67,3 +67,17 @@ def test_pyvista_points():
     cloud = W.pyvista_points(fr)
     assert isinstance(cloud, pv.PolyData) and cloud.n_points == fr.count
     assert cloud["rgba"].shape == (fr.count, 4)
+
+
+def test_3d_player_scrubs_in_place():
+    pytest.importorskip("pyvista")
+    from anim_course.particles import fountain
+
+    rec = fountain(dim=3, seed=0).record(12)
+    ex = W.particles_3d_explorer(rec)
+    for k in (11, 3, 0, 7):
+        ex.set(frame=k)
+        assert ex.last_error is None
+        assert f"<code>{rec[k].count}</code>" in ex.readout.widget.value
+    with pytest.raises(ValueError, match="3D system"):
+        W.particles_3d_explorer(W.record_preset("fountain", 3))

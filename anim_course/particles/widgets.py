@@ -448,22 +448,33 @@ def particles_plotter(frame: Frame, plotter=None, *, point_size: float = 6.0):
     return pl
 
 
-def particles_3d_explorer(rec: Recording, *, window_size=(480, 400)) -> ui.Explorer:
+def particles_3d_explorer(rec: Recording, *, window_size=(480, 400),
+                          point_size: float = 6.0) -> ui.Explorer:
     """Play a recorded 3D run in a PyVista panel (off-screen rendering into an image).
 
+    The scene (ground, one point-cloud actor) is built once; each frame copies the new
+    points and colours into the same mesh, so scrubbing never rebuilds the pipeline.
     For free rotation of one frame, show ``particles_plotter(frame)`` with
     :func:`anim_course.ui.show`.
     """
+    import pyvista as pv
+
     if rec[0].x.shape[1] != 3:
         raise ValueError("`rec` must be a recording of a 3D system (dim=3)")
     panel = ui.PyVistaPanel(window_size=window_size)
+    pl = panel.plotter
+    pl.add_mesh(pv.Disc(center=(0, 0, 0), inner=0, outer=4, normal=(0, 0, 1), c_res=48),
+                color="#b9a27a")
+    cloud = _cloud_or_placeholder(rec[0])
+    pl.add_mesh(cloud, scalars="rgba", rgba=True, point_size=point_size,
+                render_points_as_spheres=True)
+    pl.set_background("#eef3fb")
+    pl.camera_position = [(13, -13, 7), (0, 0, 1.5), (0, 0, 1)]
     play_box, frame = ui.player(len(rec), interval=80)
 
     def update(frame):
         fr = rec[min(int(frame), len(rec) - 1)]
-        if fr.count == 0:
-            panel.plotter.remove_actor("particles")
-        particles_plotter(fr, panel.plotter)
+        cloud.copy_from(_cloud_or_placeholder(fr))
         return {"t (s)": round(fr.t, 3), "live particles": fr.count, "state": fr.state}
 
     ex = ui.Explorer(update, {"frame": frame}, panel)
@@ -471,3 +482,12 @@ def particles_3d_explorer(rec: Recording, *, window_size=(480, 400)) -> ui.Explo
     ex.widget.children = (play_box, *ex.widget.children[1:])
     ex.frame = frame
     return ex
+
+
+def _cloud_or_placeholder(fr: Frame):
+    """The frame's point cloud, or one invisible point when no particle is alive."""
+    if fr.count:
+        return pyvista_points(fr)
+    empty = Frame(fr.t, np.zeros((1, 3)), np.zeros((1, 4)), np.zeros(1), np.zeros(1, int),
+                  np.zeros((1, 3)), fr.state)
+    return pyvista_points(empty)
