@@ -1,0 +1,506 @@
+"""Helbing's social-force model (社会力模型) of pedestrians, and two scenes.
+
+Lecture 09 (Crowd 3). Each pedestrian i of mass ``m_i``, radius ``r_i``, position
+``x_i`` and velocity ``v_i`` obeys Newton's law with three kinds of force — its own
+motivation, the other people, the walls:
+
+.. math::
+    m_i \\frac{d\\mathbf v_i}{dt} = m_i\\frac{v_i^0\\mathbf e_i^0 - \\mathbf v_i}{\\tau_i}
+      + \\sum_{j\\ne i}\\mathbf f_{ij} + \\sum_W \\mathbf f_{iW},
+
+.. math::
+    \\mathbf f_{ij} = \\{A e^{(r_{ij}-d_{ij})/B} + k\\,g(r_{ij}-d_{ij})\\}\\mathbf n_{ij}
+      + \\kappa\\, g(r_{ij}-d_{ij})\\,\\Delta v^t_{ji}\\,\\mathbf t_{ij},
+
+.. math::
+    \\mathbf f_{iW} = \\{A e^{(r_i-d_{iW})/B} + k\\,g(r_i-d_{iW})\\}\\mathbf n_{iW}
+      - \\kappa\\, g(r_i-d_{iW})\\,(\\mathbf v_i\\cdot\\mathbf t_{iW})\\,\\mathbf t_{iW},
+
+with ``r_ij = r_i + r_j``, ``d_ij`` the centre distance, ``n_ij`` the unit vector from j
+to i, ``t_ij`` its perpendicular, ``Δv^t_ji = (v_j − v_i)·t_ij`` and ``g(x) = max(x, 0)``
+(body force and sliding friction act only on contact).
+
+References
+----------
+D. Helbing, I. Farkas, T. Vicsek, "Simulating dynamical features of escape panic",
+Nature 407, 487–490 (2000).
+D. Helbing, P. Molnár, "Social force model for pedestrian dynamics", Phys. Rev. E 51,
+4282 (1995).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from .._checks import as_array, as_points, check_int, check_positive, check_scalar
+
+__all__ = ["SocialForceParams", "pair_forces", "wall_forces", "social_forces",
+           "social_force_step", "room_scenario", "EvacuationResult", "evacuate",
+           "corridor_scenario", "CorridorResult", "corridor", "lane_order"]
+
+
+@dataclass(frozen=True)
+class SocialForceParams:
+    """Parameters of the social-force model; defaults are those of Helbing et al. 2000.
+
+    Attributes
+    ----------
+    A : float
+        Strength of the social repulsion, 2000 N.
+    B : float
+        Its range, 0.08 m.
+    k : float
+        Body compression coefficient, 1.2e5 kg/s².
+    kappa : float
+        Sliding friction coefficient κ, 2.4e5 kg/(m·s).
+    tau : float
+        Relaxation (acceleration) time τ, 0.5 s.
+    mass : float
+        Mass m, 80 kg.
+    max_substep : float
+        Largest integration step used by :func:`simulate` (the body forces are stiff).
+    """
+
+    A: float = 2000.0
+    B: float = 0.08
+    k: float = 1.2e5
+    kappa: float = 2.4e5
+    tau: float = 0.5
+    mass: float = 80.0
+    max_substep: float = 0.005
+
+
+def _g(x):
+    # g(x) = x if x > 0 else 0: contact forces only when bodies touch
+    return np.maximum(x, 0.0)
+
+
+def pair_forces(x, v, r, params: SocialForceParams = SocialForceParams(), cutoff=None):
+    """Sum of the person–person forces f_ij on every pedestrian (cKDTree pairs).
+
+    Parameters
+    ----------
+    x, v : ndarray (n, 2)
+    r : float or ndarray (n,)
+        Radii.
+    params : SocialForceParams
+    cutoff : float, optional
+        Pairs further apart than this are ignored (default ``2 max r + 20 B``, where
+        ``A exp(−20) ≈ 4e-6 N``).
+
+    Returns
+    -------
+    ndarray (n, 2)
+
+    Examples
+    --------
+    Two people at rest 1 m apart push each other apart with A·exp((0.6 − 1)/B):
+
+    >>> f = pair_forces(np.array([[0.0, 0.0], [1.0, 0.0]]), np.zeros((2, 2)), 0.3)
+    >>> bool(np.isclose(f[1, 0], 2000 * np.exp(-0.4 / 0.08))), bool(np.allclose(f[0], -f[1]))
+    (True, True)
+    """
+    x = np.asarray(x, float)
+    v = np.asarray(v, float)
+    n = x.shape[0]
+    r = np.broadcast_to(np.asarray(r, float), (n,))
+    P = params
+    if cutoff is None:
+        cutoff = 2 * float(r.max()) + 20 * P.B
+    F = np.zeros_like(x)
+    if n < 2:
+        return F
+    pairs = cKDTree(x).query_pairs(cutoff, output_type="ndarray")
+    if len(pairs) == 0:
+        return F
+    i, j = pairs[:, 0], pairs[:, 1]
+    dx = x[i] - x[j]
+    d = np.linalg.norm(dx, axis=1)
+    d = np.maximum(d, 1e-9)
+    nij = dx / d[:, None]                       # n_ij, from j to i
+    tij = np.stack([-nij[:, 1], nij[:, 0]], axis=1)
+    rij = r[i] + r[j]
+    overlap = _g(rij - d)
+    dvt = np.sum((v[j] - v[i]) * tij, axis=1)   # Δv^t_ji
+    f = ((P.A * np.exp((rij - d) / P.B) + P.k * overlap)[:, None] * nij
+         + (P.kappa * overlap * dvt)[:, None] * tij)
+    # f_ji = −f_ij (Newton's third law; the tangential part is antisymmetric too)
+    np.add.at(F, i, f)
+    np.add.at(F, j, -f)
+    return F
+
+
+def _closest_on_segments(x, walls):
+    """Closest points (n, m, 2) of each of the m wall segments to each of the n points."""
+    a = walls[:, 0]
+    b = walls[:, 1]
+    ab = b - a
+    t = np.sum((x[:, None] - a) * ab, axis=2) / np.maximum(np.sum(ab * ab, axis=1), 1e-300)
+    t = np.clip(t, 0.0, 1.0)
+    return a + t[..., None] * ab
+
+
+def wall_forces(x, v, r, walls, params: SocialForceParams = SocialForceParams()):
+    """Sum of the wall forces f_iW over the line segments ``walls`` (m, 2, 2).
+
+    Examples
+    --------
+    A person 0.5 m from a wall at y = 0 is pushed up by A exp((0.3 − 0.5)/B):
+
+    >>> w = np.array([[[-5.0, 0.0], [5.0, 0.0]]])
+    >>> f = wall_forces(np.array([[0.0, 0.5]]), np.zeros((1, 2)), 0.3, w)
+    >>> bool(np.allclose(f, [[0.0, 2000 * np.exp(-0.2 / 0.08)]]))
+    True
+    """
+    x = np.asarray(x, float)
+    v = np.asarray(v, float)
+    n = x.shape[0]
+    walls = np.asarray(walls, float).reshape(-1, 2, 2)
+    if walls.shape[0] == 0 or n == 0:
+        return np.zeros_like(x)
+    r = np.broadcast_to(np.asarray(r, float), (n,))
+    P = params
+    c = _closest_on_segments(x, walls)
+    dx = x[:, None] - c
+    d = np.maximum(np.linalg.norm(dx, axis=2), 1e-9)
+    nW = dx / d[..., None]                      # n_iW, from the wall to i
+    tW = np.stack([-nW[..., 1], nW[..., 0]], axis=2)
+    overlap = _g(r[:, None] - d)
+    vt = np.sum(v[:, None] * tW, axis=2)
+    f = ((P.A * np.exp((r[:, None] - d) / P.B) + P.k * overlap)[..., None] * nW
+         - (P.kappa * overlap * vt)[..., None] * tW)
+    return f.sum(axis=1)
+
+
+def social_forces(x, v, desired_velocity, r, walls=None,
+                  params: SocialForceParams = SocialForceParams()):
+    """Total force: driving term ``m (v⁰e⁰ − v)/τ`` + people + walls.
+
+    Examples
+    --------
+    >>> f = social_forces([[0.0, 0.0]], [[0.0, 0.0]], [[1.0, 0.0]], 0.3)
+    >>> f.tolist()          # m v0 / tau = 80 * 1 / 0.5
+    [[160.0, 0.0]]
+    """
+    x = np.asarray(x, float)
+    v = np.asarray(v, float)
+    P = params
+    F = P.mass * (np.asarray(desired_velocity, float) - v) / P.tau   # driving force
+    F = F + pair_forces(x, v, r, P)
+    if walls is not None:
+        F = F + wall_forces(x, v, r, walls, P)
+    return F
+
+
+def social_force_step(x, v, desired_velocity, r, h, params=SocialForceParams(),
+                      walls=None, max_speed=None, neighbor_dist=None):
+    """One semi-implicit Euler step ``v += h F/m``, ``x += h v`` of the social-force model.
+
+    ``max_speed`` optionally caps the speed (Helbing et al. cap it at v_max).
+    ``neighbor_dist`` is accepted for a uniform interface and ignored (the force range
+    decides the neighbourhood).
+
+    Examples
+    --------
+    >>> x, v = social_force_step(np.zeros((1, 2)), np.zeros((1, 2)), [[1.0, 0.0]], 0.3, 0.1)
+    >>> v.tolist(), x.round(6).tolist()
+    ([[0.2, 0.0]], [[0.02, 0.0]])
+    """
+    P = params
+    F = social_forces(x, v, desired_velocity, r, walls, P)
+    v = np.asarray(v, float) + h * F / P.mass
+    if max_speed is not None:
+        s = np.linalg.norm(v, axis=1, keepdims=True)
+        v = v * np.minimum(1.0, max_speed / np.maximum(s, 1e-300))
+    return np.asarray(x, float) + h * v, v
+
+
+# ---------------------------------------------------------------------------------------
+# Evacuation of a room through a door
+# ---------------------------------------------------------------------------------------
+
+
+def _random_discs(n, box, r, rng):
+    """Random non-overlapping disc centres in ``box = (x0, x1, y0, y1)``: n distinct cells
+    of a grid of spacing 2 max(r) + 0.05 m are drawn, each centre jittered inside its cell."""
+    x0, x1, y0, y1 = box
+    rmax = float(np.max(r))
+    s = 2 * rmax + 0.05
+    nx = int(np.floor((x1 - x0 - 2 * rmax) / s)) + 1
+    ny = int(np.floor((y1 - y0 - 2 * rmax) / s)) + 1
+    if nx < 1 or ny < 1 or nx * ny < n:
+        raise ValueError(f"could not place {n} people without overlap: the area holds at "
+                         f"most {max(nx, 0) * max(ny, 0)}")
+    cells = rng.choice(nx * ny, size=n, replace=False)
+    cx, cy = cells % nx, cells // nx
+    jitter = rng.uniform(-0.02, 0.02, size=(n, 2))
+    return np.stack([x0 + rmax + cx * s, y0 + rmax + cy * s], axis=1) + jitter + 0.0
+
+
+def room_scenario(n: int = 50, size: float = 8.0, door_width: float = 1.0, seed: int = 0):
+    """People placed at random in a square room with one door in the right wall.
+
+    Radii are uniform in [0.25, 0.35] m as in Helbing et al. 2000.
+
+    Returns
+    -------
+    positions : ndarray (n, 2)
+    radii : ndarray (n,)
+    walls : ndarray (5, 2, 2)
+        Segments of the room (the right wall has a gap of ``door_width`` at mid-height).
+    door : ndarray (2, 2)
+        End points of the door.
+
+    Examples
+    --------
+    >>> x, r, walls, door = room_scenario(10, 5.0, 1.0, seed=1)
+    >>> x.shape, walls.shape, door.tolist()
+    ((10, 2), (5, 2, 2), [[5.0, 2.0], [5.0, 3.0]])
+    """
+    n = check_int(n, "n", low=1)
+    L = check_positive(size, "size")
+    w = check_positive(door_width, "door_width")
+    if w >= L:
+        raise ValueError(f"`door_width` must be smaller than `size` ({L}), got {w}")
+    rng = np.random.default_rng(seed)
+    r = rng.uniform(0.25, 0.35, n)
+    x = _random_discs(n, (0.1, L - 0.1, 0.1, L - 0.1), r, rng)
+    y0, y1 = L / 2 - w / 2, L / 2 + w / 2
+    walls = np.array([
+        [[0, 0], [L, 0]], [[0, L], [L, L]], [[0, 0], [0, L]],
+        [[L, 0], [L, y0]], [[L, y1], [L, L]],
+    ], float)
+    return x, r, walls, np.array([[L, y0], [L, y1]])
+
+
+@dataclass
+class EvacuationResult:
+    """Outcome of :func:`evacuate`.
+
+    Attributes
+    ----------
+    exit_times : ndarray (n,)
+        Time at which each person passed the door (``inf``: still inside at ``t_max``).
+    evacuation_time : float
+        Time at which ``fraction`` of the people had left (``inf`` if never).
+    frames : ndarray (f, n, 2)
+        Positions every ``frame_every`` seconds (NaN once a person has left).
+    frame_times : ndarray (f,)
+    radii, walls, door : as :func:`room_scenario`
+    max_overlap : float
+        Largest body overlap seen (m).
+    status : str
+    """
+
+    exit_times: np.ndarray
+    evacuation_time: float
+    frames: np.ndarray
+    frame_times: np.ndarray
+    radii: np.ndarray
+    walls: np.ndarray
+    door: np.ndarray
+    max_overlap: float
+    status: str
+    params: dict = field(default_factory=dict)
+
+
+def evacuate(n: int = 50, desired_speed: float = 1.5, *, size: float = 8.0,
+             door_width: float = 1.0, seed: int = 0, h: float = 0.005,
+             t_max: float = 60.0, fraction: float = 1.0, frame_every: float = 0.5,
+             params: SocialForceParams = SocialForceParams()) -> EvacuationResult:
+    """Simulate a room emptying through its door (Helbing et al. 2000, Fig. 1–2).
+
+    Everybody wants to walk at ``desired_speed`` v⁰ toward the door (``e⁰`` points at
+    the nearest point of the door opening, shrunk by a body radius); people that have
+    passed the door leave the simulation. Above about 1.5 m/s the crowd jams at the
+    exit (arching, 拱形堵塞) and the room empties *later*: faster is slower (欲速则不达).
+
+    Parameters
+    ----------
+    n, size, door_width, seed :
+        The scene (see :func:`room_scenario`).
+    desired_speed : float
+        v⁰ in m/s.
+    h : float
+        Integration step (s).
+    t_max : float
+        Give up after this time.
+    fraction : float
+        Evacuation time is when this fraction of the people have left.
+    frame_every : float
+        Interval between stored frames.
+
+    Returns
+    -------
+    EvacuationResult
+
+    Examples
+    --------
+    >>> res = evacuate(4, 1.0, size=3.0, seed=0, t_max=20.0)
+    >>> res.status, bool(np.all(np.isfinite(res.exit_times)))
+    ('all out', True)
+    """
+    v0 = check_positive(desired_speed, "desired_speed")
+    h = check_positive(h, "h")
+    t_max = check_positive(t_max, "t_max")
+    fraction = check_scalar(fraction, "fraction", low=0.0, high=1.0, low_inclusive=False)
+    x, r, walls, door = room_scenario(n, size, door_width, seed)
+    L = size
+    v = np.zeros_like(x)
+    active = np.ones(n, bool)
+    exit_t = np.full(n, np.inf)
+    y_lo, y_hi = door[0, 1] + 0.3, door[1, 1] - 0.3
+    if y_lo > y_hi:
+        y_lo = y_hi = 0.5 * (door[0, 1] + door[1, 1])
+    frames, ftimes = [], []
+    every = max(1, int(round(frame_every / h)))
+    n_steps = int(np.ceil(t_max / h))
+    max_overlap = 0.0
+    status = "not all out"
+    for s in range(n_steps + 1):
+        t = s * h
+        if s % every == 0:
+            fr = np.where(active[:, None], x, np.nan)
+            frames.append(fr)
+            ftimes.append(t)
+        if not active.any():
+            status = "all out"
+            break
+        if s == n_steps:
+            break
+        ia = np.nonzero(active)[0]
+        xa, va = x[ia], v[ia]
+        # e0: toward the nearest point of the (shrunk) door; straight on once in the door
+        target = np.stack([np.full(len(ia), L + 1.0), np.clip(xa[:, 1], y_lo, y_hi)], 1)
+        e = target - xa
+        e /= np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-12)
+        F = social_forces(xa, va, v0 * e, r[ia], walls, params)
+        va = va + h * F / params.mass
+        xa = xa + h * va
+        if not np.all(np.isfinite(xa)):
+            status = f"unstable at t = {t:.3f} s: reduce h"
+            break
+        x[ia], v[ia] = xa, va
+        if s % 20 == 0 and len(ia) > 1:
+            d, j = cKDTree(xa).query(xa, k=2)
+            max_overlap = max(max_overlap, float(np.max(r[ia] + r[ia][j[:, 1]] - d[:, 1])))
+        out = xa[:, 0] > L + 0.5
+        exit_t[ia[out]] = t + h
+        active[ia[out]] = False
+    done = np.sort(exit_t)
+    need = max(1, int(np.ceil(fraction * n)))
+    T = float(done[need - 1])
+    return EvacuationResult(exit_t, T, np.array(frames), np.array(ftimes), r, walls, door,
+                            max_overlap, status,
+                            dict(n=n, desired_speed=v0, size=size, door_width=door_width,
+                                 seed=seed, h=h))
+
+
+# ---------------------------------------------------------------------------------------
+# Counter-flow in a corridor: lane formation
+# ---------------------------------------------------------------------------------------
+
+
+def corridor_scenario(n: int = 60, length: float = 20.0, width: float = 4.0, seed: int = 0):
+    """Two groups walking in opposite directions in a periodic corridor.
+
+    Returns
+    -------
+    positions : ndarray (n, 2)
+    radii : ndarray (n,)
+    direction : ndarray (n,)
+        +1 (walking to +x) or −1.
+
+    Examples
+    --------
+    >>> x, r, s = corridor_scenario(10, 10.0, 3.0, seed=0)
+    >>> x.shape, sorted(set(s.tolist()))
+    ((10, 2), [-1.0, 1.0])
+    """
+    n = check_int(n, "n", low=2)
+    length = check_positive(length, "length")
+    width = check_positive(width, "width")
+    rng = np.random.default_rng(seed)
+    r = rng.uniform(0.25, 0.35, n)
+    pts = _random_discs(n, (0.0, length, 0.05, width - 0.05), r, rng)
+    s = np.where(np.arange(n) % 2 == 0, 1.0, -1.0)
+    return pts, r, s
+
+
+def lane_order(x, direction, width, n_bins: int = 8) -> float:
+    """Lane-segregation index: mean over lateral bins of |n₊ − n₋| / (n₊ + n₋).
+
+    1 when every lane holds people of one direction only; about 0 when mixed.
+
+    Examples
+    --------
+    >>> lane_order([[0, 0.5], [1, 0.5], [0, 3.5], [1, 3.5]], [1, 1, -1, -1], 4.0, 4)
+    1.0
+    """
+    x = np.asarray(x, float)
+    s = np.asarray(direction, float)
+    b = np.clip((x[:, 1] / width * n_bins).astype(int), 0, n_bins - 1)
+    plus = np.bincount(b, weights=(s > 0), minlength=n_bins)
+    minus = np.bincount(b, weights=(s < 0), minlength=n_bins)
+    tot = plus + minus
+    m = tot > 0
+    return float(np.sum(np.abs(plus - minus)[m]) / np.sum(tot[m]))
+
+
+@dataclass
+class CorridorResult:
+    """Outcome of :func:`corridor`: frames, lane order over time, radii, directions."""
+
+    frames: np.ndarray
+    frame_times: np.ndarray
+    lane_order: np.ndarray
+    radii: np.ndarray
+    direction: np.ndarray
+    length: float
+    width: float
+
+
+def corridor(n: int = 60, desired_speed: float = 1.3, *, length: float = 20.0,
+             width: float = 4.0, seed: int = 0, h: float = 0.01, t_end: float = 30.0,
+             frame_every: float = 0.5, noise: float = 0.0,
+             params: SocialForceParams = SocialForceParams()) -> CorridorResult:
+    """Counter-flow in a periodic corridor (walls at y = 0 and y = width): lanes form.
+
+    Examples
+    --------
+    >>> res = corridor(10, 1.0, length=8.0, width=3.0, t_end=1.0)
+    >>> res.frames.shape[1:], bool(0 <= res.lane_order[-1] <= 1)
+    ((10, 2), True)
+    """
+    v0 = check_positive(desired_speed, "desired_speed")
+    h = check_positive(h, "h")
+    x, r, s = corridor_scenario(n, length, width, seed)
+    rng = np.random.default_rng(seed + 1)
+    walls = np.array([[[-length, 0.0], [2 * length, 0.0]],
+                      [[-length, width], [2 * length, width]]])
+    v = np.zeros_like(x)
+    e = np.stack([s, np.zeros(n)], axis=1)
+    every = max(1, int(round(frame_every / h)))
+    frames, ftimes, order = [], [], []
+    P = params
+    for k in range(int(np.ceil(t_end / h)) + 1):
+        if k % every == 0:
+            frames.append(x.copy())
+            ftimes.append(k * h)
+            order.append(lane_order(x, s, width))
+        # periodic images: copies shifted by ±length so people see across the seam
+        xs = np.vstack([x, x + [length, 0], x - [length, 0]])
+        vs = np.vstack([v, v, v])
+        rs = np.concatenate([r, r, r])
+        F = P.mass * (v0 * e - v) / P.tau + pair_forces(xs, vs, rs, P)[:n]
+        F += wall_forces(x, v, r, walls, P)
+        if noise > 0:
+            F += noise * P.mass * rng.standard_normal((n, 2))
+        v = v + h * F / P.mass
+        x = x + h * v
+        x[:, 0] = np.mod(x[:, 0], length)
+    return CorridorResult(np.array(frames), np.array(ftimes), np.array(order), r, s,
+                          length, width)
