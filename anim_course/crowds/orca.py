@@ -130,89 +130,92 @@ def orca_half_planes(positions, velocities, neighbors, radius, time_horizon, dt)
     return points, nrm, valid, u
 
 
-def _lp2(P, N, valid, R, opt, direction_opt):
-    """Incremental 2D LP over all agents at once: the point of the disc |v| ≤ R inside
-    every half-plane (v − P_k)·N_k ≥ 0 closest to ``opt`` (or furthest along ``opt``
-    when ``direction_opt``). Returns (v, fail) with ``fail[i] = K`` on success, else the
-    index of the first constraint that could not be satisfied (v then satisfies the
-    constraints before it)."""
+def _lp2(NX, NY, C, valid, R, ox, oy, direction_opt):
+    """Incremental 2D LP over all agents at once.
+
+    Half-plane k of agent i: ``v · n_ik ≥ c_ik`` (unit normal ``n = (NX, NY)``). Finds
+    the point of the disc ``|v| ≤ R`` in all half-planes closest to ``o = (ox, oy)`` (or,
+    with ``direction_opt``, furthest along the unit direction ``o``). Constraints are
+    added one at a time (Seidel's incremental algorithm): if the current optimum violates
+    constraint k, the new optimum lies on its line ``c n + t d`` (``d ⟂ n``) and is found
+    by a 1D LP in ``t`` over the constraints before k. Returns ``(vx, vy, fail)`` with
+    ``fail[i] = K`` on success, else the first constraint that could not be met (v then
+    satisfies those before it). Loops run over k only; all agents are handled at once."""
     m, K = valid.shape
     if direction_opt:
-        res = opt * R[:, None]
+        rx, ry = ox * R, oy * R
     else:
-        s = np.linalg.norm(opt, axis=1)
-        res = opt * np.minimum(1.0, R / np.maximum(s, 1e-300))[:, None]
-    res = res.copy()
+        s = np.sqrt(ox * ox + oy * oy)
+        f = np.minimum(1.0, R / np.maximum(s, 1e-300))
+        rx, ry = ox * f, oy * f
+    rx, ry = rx.copy(), ry.copy()
     fail = np.full(m, K)
     for k in range(K):
-        viol = np.sum((P[:, k] - res) * N[:, k], axis=1)
-        act = valid[:, k] & (fail == K) & (viol > 0)
+        act = valid[:, k] & (fail == K) & (rx * NX[:, k] + ry * NY[:, k] < C[:, k])
         if not act.any():
             continue
         idx = np.nonzero(act)[0]
-        p = P[idx, k]
-        nk = N[idx, k]
-        d = np.stack([-nk[:, 1], nk[:, 0]], axis=1)          # direction along line k
-        dp = np.sum(d * p, axis=1)
-        disc = dp * dp + R[idx] ** 2 - np.sum(p * p, axis=1)
+        nx, ny, c = NX[idx, k], NY[idx, k], C[idx, k]
+        dx, dy = -ny, nx                                  # direction along line k
+        # the disc: |c n + t d|^2 <= R^2  ->  t^2 <= R^2 - c^2
+        disc = R[idx] ** 2 - c * c
         ok = disc >= 0
         sq = np.sqrt(np.maximum(disc, 0.0))
-        tl, tr = -dp - sq, -dp + sq
+        tl, tr = -sq, sq
         if k > 0:
-            Nj, Pj, vj = N[idx, :k], P[idx, :k], valid[idx, :k]
-            den = np.sum(d[:, None] * Nj, axis=2)              # t·(d·n_j) ≥ (p_j − p)·n_j
-            num = np.sum((Pj - p[:, None]) * Nj, axis=2)
+            NXj, NYj, Cj, vj = NX[idx, :k], NY[idx, :k], C[idx, :k], valid[idx, :k]
+            den = dx[:, None] * NXj + dy[:, None] * NYj   # t (d·n_j) >= c_j − c (n·n_j)
+            num = Cj - c[:, None] * (nx[:, None] * NXj + ny[:, None] * NYj)
             par = np.abs(den) < _EPS
             ok &= ~np.any(vj & par & (num > 0), axis=1)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                t = num / np.where(par, 1.0, den)
+            t = num / np.where(par, 1.0, den)
             lo = vj & ~par & (den > 0)
             hi = vj & ~par & (den < 0)
             tl = np.maximum(tl, np.max(np.where(lo, t, -np.inf), axis=1))
             tr = np.minimum(tr, np.min(np.where(hi, t, np.inf), axis=1))
         ok &= tl <= tr
+        do = dx * ox[idx] + dy * oy[idx]
         if direction_opt:
-            t = np.where(np.sum(d * opt[idx], axis=1) > 0, tr, tl)
+            t = np.where(do > 0, tr, tl)
         else:
-            t = np.clip(np.sum((opt[idx] - p) * d, axis=1), tl, tr)
-        new = p + t[:, None] * d
-        res[idx[ok]] = new[ok]
-        fail[idx[~ok]] = k
-    return res, fail
+            t = np.clip(do, tl, tr)                        # projection of o on the line
+        good, bad = idx[ok], idx[~ok]
+        rx[good] = (c * nx + t * dx)[ok]
+        ry[good] = (c * ny + t * dy)[ok]
+        fail[bad] = k
+    return rx, ry, fail
 
 
-def _lp3(P, N, valid, R, res, fail):
-    """Least-violation fallback: minimise the largest violation max_k (P_k − v)·N_k over
+def _lp3(NX, NY, C, valid, R, rx, ry, fail):
+    """Least-violation fallback: minimise the largest violation max_k (c_k − v·n_k) over
     the disc, starting at the first failed constraint (vectorised over agents)."""
     m, K = valid.shape
-    res = res.copy()
+    rx, ry = rx.copy(), ry.copy()
     todo = fail < K
     dist = np.zeros(m)
     for i in range(int(fail[todo].min()), K):
-        viol = np.sum((P[:, i] - res) * N[:, i], axis=1)
+        viol = C[:, i] - (rx * NX[:, i] + ry * NY[:, i])
         act = todo & (fail <= i) & valid[:, i] & (viol > dist)
         if not act.any():
             continue
         idx = np.nonzero(act)[0]
-        ni, pi = N[idx, i], P[idx, i]
+        nxi, nyi, ci = NX[idx, i], NY[idx, i], C[idx, i]
         if i == 0:
-            res[idx] = ni * R[idx, None]
+            rx[idx], ry[idx] = nxi * R[idx], nyi * R[idx]
         else:
-            # constraint j's violation may not exceed constraint i's: the bisector
-            # half-plane v·(n_j − n_i) ≥ p_j·n_j − p_i·n_i
-            Nj, Pj = N[idx, :i], P[idx, :i]
-            nn = Nj - ni[:, None]
-            c = np.sum(Pj * Nj, axis=2) - np.sum(pi * ni, axis=1)[:, None]
-            ln = np.linalg.norm(nn, axis=2)
+            # constraint j may be violated no more than constraint i: the bisector
+            # half-plane v·(n_j − n_i) ≥ c_j − c_i
+            px = NX[idx, :i] - nxi[:, None]
+            py = NY[idx, :i] - nyi[:, None]
+            pc = C[idx, :i] - ci[:, None]
+            ln = np.sqrt(px * px + py * py)
             keep = valid[idx, :i] & (ln > _EPS)
             ln = np.where(keep, ln, 1.0)
-            nn = nn / ln[..., None]
-            pp = nn * (c / ln)[..., None]
-            r2, f2 = _lp2(pp, nn, keep, R[idx], ni, True)
+            r2x, r2y, f2 = _lp2(px / ln, py / ln, pc / ln, keep, R[idx], nxi, nyi, True)
             good = f2 == i     # a failure here is round-off: keep the previous value
-            res[idx[good]] = r2[good]
-        dist[idx] = np.sum((P[idx, i] - res[idx]) * N[idx, i], axis=1)
-    return res
+            rx[idx[good]], ry[idx[good]] = r2x[good], r2y[good]
+        dist[idx] = ci - (rx[idx] * nxi + ry[idx] * nyi)
+    return rx, ry
 
 
 def solve_velocity_lp(points, normals, valid, preferred, max_speed):
@@ -246,11 +249,13 @@ def solve_velocity_lp(points, normals, valid, preferred, max_speed):
     ok = np.asarray(valid, bool)
     vp = np.asarray(preferred, float)
     R = np.broadcast_to(np.asarray(max_speed, float), (vp.shape[0],)).astype(float)
-    res, fail = _lp2(P, N, ok, R, vp, False)
+    NX, NY = N[..., 0], N[..., 1]
+    C = P[..., 0] * NX + P[..., 1] * NY        # half-plane v·n ≥ c with c = point·n
+    rx, ry, fail = _lp2(NX, NY, C, ok, R, vp[:, 0], vp[:, 1], False)
     infeasible = fail < ok.shape[1]
     if infeasible.any():
-        res = _lp3(P, N, ok, R, res, fail)
-    return res, infeasible
+        rx, ry = _lp3(NX, NY, C, ok, R, rx, ry, fail)
+    return np.stack([rx, ry], axis=1), infeasible
 
 
 def orca_velocities(positions, velocities, preferred, neighbors, radius, max_speed,

@@ -70,7 +70,7 @@ class SocialForceParams:
     kappa: float = 2.4e5
     tau: float = 0.5
     mass: float = 80.0
-    max_substep: float = 0.005
+    max_substep: float = 0.01
 
 
 def _g(x):
@@ -78,7 +78,8 @@ def _g(x):
     return np.maximum(x, 0.0)
 
 
-def pair_forces(x, v, r, params: SocialForceParams = SocialForceParams(), cutoff=None):
+def pair_forces(x, v, r, params: SocialForceParams = SocialForceParams(), cutoff=None,
+                h=None):
     """Sum of the person–person forces f_ij on every pedestrian (cKDTree pairs).
 
     Parameters
@@ -90,6 +91,14 @@ def pair_forces(x, v, r, params: SocialForceParams = SocialForceParams(), cutoff
     cutoff : float, optional
         Pairs further apart than this are ignored (default ``2 max r + 20 B``, where
         ``A exp(−20) ≈ 4e-6 N``).
+    h : float, optional
+        Time step of an explicit integrator using these forces. The sliding friction is
+        far stiffer than the rest of the model (κ g / m reaches hundreds per second in a
+        jam) and an explicit step with the plain force blows up. When ``h`` is given the
+        friction coefficient ``c = κ g(r_ij − d_ij)`` is replaced by its exponentially
+        integrated value ``m/(2h) (1 − exp(−2 c h/m))``: equal to ``c`` for small
+        ``c h/m``, and never removing more than the pair's whole sliding velocity in one
+        step. ``None``: the exact force.
 
     Returns
     -------
@@ -125,8 +134,13 @@ def pair_forces(x, v, r, params: SocialForceParams = SocialForceParams(), cutoff
     rij = r[i] + r[j]
     overlap = _g(rij - d)
     dvt = np.sum((v[j] - v[i]) * tij, axis=1)   # Δv^t_ji
+    fric = P.kappa * overlap
+    if h is not None:
+        # exponential integration of the sliding friction over one step: an isolated
+        # pair's Δv^t decays like exp(-2 κ g t / m); the equivalent constant force
+        fric = P.mass / (2 * h) * -np.expm1(-2 * fric * h / P.mass)
     f = ((P.A * np.exp((rij - d) / P.B) + P.k * overlap)[:, None] * nij
-         + (P.kappa * overlap * dvt)[:, None] * tij)
+         + (fric * dvt)[:, None] * tij)
     # f_ji = −f_ij (Newton's third law; the tangential part is antisymmetric too)
     np.add.at(F, i, f)
     np.add.at(F, j, -f)
@@ -143,8 +157,11 @@ def _closest_on_segments(x, walls):
     return a + t[..., None] * ab
 
 
-def wall_forces(x, v, r, walls, params: SocialForceParams = SocialForceParams()):
+def wall_forces(x, v, r, walls, params: SocialForceParams = SocialForceParams(), h=None):
     """Sum of the wall forces f_iW over the line segments ``walls`` (m, 2, 2).
+
+    ``h``: as in :func:`pair_forces`, the friction coefficient ``c`` becomes
+    ``m/h (1 − exp(−c h/m))`` (exponential integration over one step).
 
     Examples
     --------
@@ -170,13 +187,16 @@ def wall_forces(x, v, r, walls, params: SocialForceParams = SocialForceParams())
     tW = np.stack([-nW[..., 1], nW[..., 0]], axis=2)
     overlap = _g(r[:, None] - d)
     vt = np.sum(v[:, None] * tW, axis=2)
+    fric = P.kappa * overlap
+    if h is not None:
+        fric = P.mass / h * -np.expm1(-fric * h / P.mass)   # v^t decays like exp(-κ g t/m)
     f = ((P.A * np.exp((r[:, None] - d) / P.B) + P.k * overlap)[..., None] * nW
-         - (P.kappa * overlap * vt)[..., None] * tW)
+         - (fric * vt)[..., None] * tW)
     return f.sum(axis=1)
 
 
 def social_forces(x, v, desired_velocity, r, walls=None,
-                  params: SocialForceParams = SocialForceParams()):
+                  params: SocialForceParams = SocialForceParams(), h=None):
     """Total force: driving term ``m (v⁰e⁰ − v)/τ`` + people + walls.
 
     Examples
@@ -189,9 +209,9 @@ def social_forces(x, v, desired_velocity, r, walls=None,
     v = np.asarray(v, float)
     P = params
     F = P.mass * (np.asarray(desired_velocity, float) - v) / P.tau   # driving force
-    F = F + pair_forces(x, v, r, P)
+    F = F + pair_forces(x, v, r, P, h=h)
     if walls is not None:
-        F = F + wall_forces(x, v, r, walls, P)
+        F = F + wall_forces(x, v, r, walls, P, h=h)
     return F
 
 
@@ -210,7 +230,7 @@ def social_force_step(x, v, desired_velocity, r, h, params=SocialForceParams(),
     ([[0.2, 0.0]], [[0.02, 0.0]])
     """
     P = params
-    F = social_forces(x, v, desired_velocity, r, walls, P)
+    F = social_forces(x, v, desired_velocity, r, walls, P, h=h)
     v = np.asarray(v, float) + h * F / P.mass
     if max_speed is not None:
         s = np.linalg.norm(v, axis=1, keepdims=True)
@@ -308,7 +328,7 @@ class EvacuationResult:
 
 
 def evacuate(n: int = 50, desired_speed: float = 1.5, *, size: float = 8.0,
-             door_width: float = 1.0, seed: int = 0, h: float = 0.005,
+             door_width: float = 1.0, seed: int = 0, h: float = 0.01,
              t_max: float = 60.0, fraction: float = 1.0, frame_every: float = 0.5,
              params: SocialForceParams = SocialForceParams()) -> EvacuationResult:
     """Simulate a room emptying through its door (Helbing et al. 2000, Fig. 1–2).
@@ -377,7 +397,7 @@ def evacuate(n: int = 50, desired_speed: float = 1.5, *, size: float = 8.0,
         target = np.stack([np.full(len(ia), L + 1.0), np.clip(xa[:, 1], y_lo, y_hi)], 1)
         e = target - xa
         e /= np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-12)
-        F = social_forces(xa, va, v0 * e, r[ia], walls, params)
+        F = social_forces(xa, va, v0 * e, r[ia], walls, params, h=h)
         va = va + h * F / params.mass
         xa = xa + h * va
         if not np.all(np.isfinite(xa)):
@@ -387,6 +407,12 @@ def evacuate(n: int = 50, desired_speed: float = 1.5, *, size: float = 8.0,
         if s % 20 == 0 and len(ia) > 1:
             d, j = cKDTree(xa).query(xa, k=2)
             max_overlap = max(max_overlap, float(np.max(r[ia] + r[ia][j[:, 1]] - d[:, 1])))
+        escaped = ((xa[:, 0] < -0.2) | (xa[:, 1] < -0.2) | (xa[:, 1] > L + 0.2)
+                   | ((xa[:, 0] > L + 0.2) & ((xa[:, 1] < door[0, 1] - 0.2)
+                                              | (xa[:, 1] > door[1, 1] + 0.2))))
+        if escaped.any():
+            status = f"unstable at t = {t:.3f} s (someone passed through a wall): reduce h"
+            break
         out = xa[:, 0] > L + 0.5
         exit_t[ia[out]] = t + h
         active[ia[out]] = False
@@ -495,8 +521,8 @@ def corridor(n: int = 60, desired_speed: float = 1.3, *, length: float = 20.0,
         xs = np.vstack([x, x + [length, 0], x - [length, 0]])
         vs = np.vstack([v, v, v])
         rs = np.concatenate([r, r, r])
-        F = P.mass * (v0 * e - v) / P.tau + pair_forces(xs, vs, rs, P)[:n]
-        F += wall_forces(x, v, r, walls, P)
+        F = P.mass * (v0 * e - v) / P.tau + pair_forces(xs, vs, rs, P, h=h)[:n]
+        F += wall_forces(x, v, r, walls, P, h=h)
         if noise > 0:
             F += noise * P.mass * rng.standard_normal((n, 2))
         v = v + h * F / P.mass
