@@ -118,3 +118,15 @@ def test_faster_is_slower_at_a_narrow_door(seed):
     assert "unstable" not in moderate.status and "unstable" not in panic.status
     assert panic.evacuation_time > moderate.evacuation_time
     assert panic.max_overlap > moderate.max_overlap       # people are compressed
+
+
+def test_anisotropic_repulsion_weights_people_ahead():
+    p = SocialForceParams(anisotropy=0.3)
+    x = np.array([[0.0, 0.0], [1.0, 0.0]])
+    v = np.array([[1.0, 0.0], [1.0, 0.0]])           # both walk to +x: 1 is ahead of 0
+    F = pair_forces(x, v, 0.3, p)
+    full = P.A * np.exp((0.6 - 1.0) / P.B)
+    assert np.isclose(F[0, 0], -full)                 # 0 sees 1 straight ahead: weight 1
+    assert np.isclose(F[1, 0], 0.3 * full)            # 1 has 0 behind it: weight λ
+    iso = pair_forces(x, v, 0.3)
+    assert np.allclose(iso[0], -iso[1])

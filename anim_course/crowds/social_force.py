@@ -62,6 +62,11 @@ class SocialForceParams:
         Mass m, 80 kg.
     max_substep : float
         Largest integration step used by :func:`simulate` (the body forces are stiff).
+    anisotropy : float
+        λ of Helbing & Molnár's anisotropic weighting ``λ + (1 − λ)(1 + cos φ_ij)/2`` of
+        the social repulsion (φ_ij: angle between i's heading and the direction to j):
+        1 (default, the 2000 paper) treats people behind like people ahead; smaller
+        values let pedestrians mind mostly what is in front of them.
     """
 
     A: float = 2000.0
@@ -71,6 +76,7 @@ class SocialForceParams:
     tau: float = 0.5
     mass: float = 80.0
     max_substep: float = 0.01
+    anisotropy: float = 1.0
 
 
 def _g(x):
@@ -139,11 +145,22 @@ def pair_forces(x, v, r, params: SocialForceParams = SocialForceParams(), cutoff
         # exponential integration of the sliding friction over one step: an isolated
         # pair's Δv^t decays like exp(-2 κ g t / m); the equivalent constant force
         fric = P.mass / (2 * h) * -np.expm1(-2 * fric * h / P.mass)
-    f = ((P.A * np.exp((rij - d) / P.B) + P.k * overlap)[:, None] * nij
-         + (fric * dvt)[:, None] * tij)
-    # f_ji = −f_ij (Newton's third law; the tangential part is antisymmetric too)
-    np.add.at(F, i, f)
-    np.add.at(F, j, -f)
+    social = P.A * np.exp((rij - d) / P.B)
+    contact = (P.k * overlap)[:, None] * nij + (fric * dvt)[:, None] * tij
+    if P.anisotropy == 1.0:
+        f = social[:, None] * nij + contact
+        # f_ji = −f_ij (Newton's third law; the tangential part is antisymmetric too)
+        np.add.at(F, i, f)
+        np.add.at(F, j, -f)
+        return F
+    # anisotropic social term: weight by what each one sees ahead
+    lam = P.anisotropy
+    ei = v[i] / np.maximum(np.linalg.norm(v[i], axis=1, keepdims=True), 1e-12)
+    ej = v[j] / np.maximum(np.linalg.norm(v[j], axis=1, keepdims=True), 1e-12)
+    wi = lam + (1 - lam) * (1 + np.sum(-nij * ei, axis=1)) / 2   # j ahead of i?
+    wj = lam + (1 - lam) * (1 + np.sum(nij * ej, axis=1)) / 2    # i ahead of j?
+    np.add.at(F, i, (wi * social)[:, None] * nij + contact)
+    np.add.at(F, j, -(wj * social)[:, None] * nij - contact)
     return F
 
 
@@ -492,8 +509,12 @@ class CorridorResult:
 def corridor(n: int = 60, desired_speed: float = 1.3, *, length: float = 20.0,
              width: float = 4.0, seed: int = 0, h: float = 0.01, t_end: float = 30.0,
              frame_every: float = 0.5, noise: float = 0.0,
-             params: SocialForceParams = SocialForceParams()) -> CorridorResult:
+             params: SocialForceParams = SocialForceParams(anisotropy=0.5)) -> CorridorResult:
     """Counter-flow in a periodic corridor (walls at y = 0 and y = width): lanes form.
+
+    The default parameters are the paper's with an anisotropic social force (λ = 0.5,
+    Helbing & Molnár 1995): people react mostly to those in front of them, which is what
+    makes the lanes stable.
 
     Examples
     --------
