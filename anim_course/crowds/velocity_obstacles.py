@@ -353,8 +353,22 @@ def select_velocities_sampling(
     j = np.where(valid, nb, 0)
     p = x[j] - x[:, None]                               # (n, k, 2) relative positions
     apex = (1 - alpha) * v[j] + alpha * v[:, None]      # (n, k, 2)
-    u = (cand[:, :, None, :] - apex[:, None, :, :]) / (1 - alpha)  # relative velocity
-    tc = time_to_collision(p[:, None], u, 2 * radius)   # (n, m, k)
+    # relative velocity u = (v' − apex)/(1 − α), by components (n, m, k)
+    s = 1.0 / (1 - alpha)
+    ux = (cand[:, :, None, 0] - apex[:, None, :, 0]) * s
+    uy = (cand[:, :, None, 1] - apex[:, None, :, 1]) * s
+    px, py = p[:, None, :, 0], p[:, None, :, 1]
+    # time to collision: smallest t ≥ 0 with |p − t u| = 2r (see time_to_collision)
+    a = ux * ux + uy * uy
+    b = px * ux + py * uy
+    c = (p[..., 0] ** 2 + p[..., 1] ** 2 - (2 * radius) ** 2)[:, None, :]
+    disc = b * b - a * c
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (b - np.sqrt(np.maximum(disc, 0.0))) / a
+    hit = (disc > 0) & (a > 0) & (t >= 0)
+    tc = np.where(hit, t, np.inf)
+    overl = np.broadcast_to(c <= 0, tc.shape)
+    tc = np.where(overl, np.where(b > 0, 0.0, np.inf), tc)
     tc = np.where(valid[:, None, :], tc, np.inf)
     tmin = tc.min(axis=2)                               # most imminent collision
     with np.errstate(divide="ignore"):
@@ -362,8 +376,7 @@ def select_velocities_sampling(
     if side_bias > 0:
         # neighbours in conflict: the preferred velocity collides with them
         conflict = np.isfinite(tc[:, 0, :])                       # (n, k)
-        det = p[:, None, :, 0] * u[..., 1] - p[:, None, :, 1] * u[..., 0]
-        left = (det > 0) & conflict[:, None, :]
+        left = ((px * uy - py * ux) > 0) & conflict[:, None, :]
         pen = pen + side_bias * left.any(axis=2)
     limit = max(dt or 0.0, safety_time)
     if limit > 0:
