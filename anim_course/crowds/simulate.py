@@ -180,8 +180,9 @@ def project_positions(positions, radius, iterations: int = 30):
     """Position-projection safeguard: push overlapping pairs apart along their normal.
 
     Each overlapping pair moves half the overlap each (Jacobi sweeps over the pairs
-    found by ``cKDTree.query_pairs``), which removes the residual overlaps a velocity
-    method leaves in a dense crowd.
+    found by ``cKDTree.query_pairs``). In a dense crowd a few sweeps shrink the residual
+    overlaps a velocity method leaves to a small fraction; they do not remove them
+    exactly (every push can create a new contact).
 
     Examples
     --------
