@@ -1,0 +1,193 @@
+"""Polygonising (多边形化) an implicit surface with marching cubes.
+
+Enumerating points of an implicit surface is hard (a weakness the notes list): the
+surface is only known through :math:`f`. The standard remedy samples :math:`f` on a
+grid and builds triangles cell by cell where the samples change sign (marching cubes);
+here scikit-image's :func:`skimage.measure.marching_cubes` does the cell work and this
+module supplies the grid, the world coordinates and the status.
+
+Examples
+--------
+>>> from anim_course.implicit_surfaces import MetaballField
+>>> mesh = polygonize(MetaballField([[0, 0, 0]], 1.0), 0.5, [(-1, 1)] * 3, 24)
+>>> mesh.ok, mesh.faces.shape[1]
+(True, 3)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from .._checks import as_array, check_choice, check_scalar, describe
+from .grid import Grid, make_grid
+
+__all__ = ["Mesh", "sample_field", "polygonize"]
+
+
+@dataclass
+class Mesh:
+    """A triangle mesh from :func:`polygonize`.
+
+    Attributes
+    ----------
+    vertices : numpy.ndarray, shape (n, 3)
+        World coordinates.
+    faces : numpy.ndarray, shape (k, 3)
+        Vertex indices of each triangle.
+    normals : numpy.ndarray, shape (n, 3)
+        Unit outward normals at the vertices (pointing to lower field values when the
+        inside is ``f > level``). Triangles wind counter-clockwise seen from outside.
+    grid : Grid
+        The sampling grid (its ``spacing`` bounds the position error).
+    level : float
+        The iso-value that was polygonised.
+    status : str
+        ``"ok"``, or why there is no surface (level outside the sampled range).
+    """
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    normals: np.ndarray
+    grid: Grid
+    level: float
+    status: str = "ok"
+
+    @property
+    def ok(self) -> bool:
+        """True when a surface was found."""
+        return self.status == "ok"
+
+    @property
+    def n_triangles(self) -> int:
+        return int(len(self.faces))
+
+    def area(self) -> float:
+        """Total triangle area."""
+        if len(self.faces) == 0:
+            return 0.0
+        a, b, c = (self.vertices[self.faces[:, k]] for k in range(3))
+        return float(0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1).sum())
+
+
+def sample_field(field, grid: Grid) -> np.ndarray:
+    """Sample a field on a grid.
+
+    Parameters
+    ----------
+    field : callable or array_like
+        ``field(points)`` with ``points`` of shape (n, 3) returning (n,) values; an
+        object with a ``sample_grid(grid)`` method (e.g.
+        :class:`~anim_course.implicit_surfaces.fields.MetaballField`) uses that fast
+        path; an array of shape ``grid.shape`` is taken as already sampled.
+    grid : Grid
+
+    Returns
+    -------
+    numpy.ndarray, shape ``grid.shape``
+
+    Raises
+    ------
+    ValueError
+        If the values do not match the grid.
+    TypeError
+        If ``field`` is neither callable nor an array.
+
+    Examples
+    --------
+    >>> g = make_grid([(0, 1)] * 3, 3)
+    >>> sample_field(lambda P: P[:, 0], g)[:, 0, 0]
+    array([0. , 0.5, 1. ])
+    """
+    if hasattr(field, "sample_grid"):
+        V = np.asarray(field.sample_grid(grid), dtype=float)
+    elif callable(field):
+        V = np.asarray(field(grid.points()), dtype=float)
+        if V.shape != (grid.size,):
+            raise ValueError(
+                f"`field(points)` must return {grid.size} values for {grid.size} points, got "
+                f"{describe(V)}"
+            )
+    else:
+        V = as_array(field, "field", ndim=3, finite=False)
+    V = V.reshape(grid.shape) if V.size == grid.size else V
+    if V.shape != tuple(grid.shape):
+        raise ValueError(f"`field` values must have shape {grid.shape}, got {describe(V)}")
+    return V
+
+
+def polygonize(field, level, bounds=None, resolution=None, *, grid=None, inside="above"):
+    """Triangulate the level set :math:`f(\\mathbf P) = c` with marching cubes.
+
+    Parameters
+    ----------
+    field : callable, MetaballField or array_like
+        The field (see :func:`sample_field`).
+    level : float
+        The threshold :math:`c` (阈值).
+    bounds, resolution : optional
+        The box and samples per axis (see :func:`make_grid`); or give ``grid``.
+    grid : Grid, optional
+    inside : {"above", "below"}, optional
+        Which side is the solid: ``"above"`` (metaballs: :math:`F > c`, the default) or
+        ``"below"`` (distance-like fields: :math:`f < c`). Only the normals' direction
+        depends on it.
+
+    Returns
+    -------
+    Mesh
+        Vertices in world coordinates, faces, outward unit normals. When the level
+        lies outside the sampled range the mesh is empty and ``status`` says why.
+
+    Raises
+    ------
+    ValueError
+        Bad bounds, resolution, level or field shape; non-finite samples.
+
+    References
+    ----------
+    W. E. Lorensen, H. E. Cline, "Marching cubes: a high resolution 3D surface
+    construction algorithm", SIGGRAPH 1987; T. Lewiner et al., "Efficient implementation
+    of marching cubes' cases with topological guarantees", J. Graphics Tools 8(2), 2003
+    (the variant scikit-image implements).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> sphere = lambda P: 1.0 - np.sum(P**2, axis=1)
+    >>> m = polygonize(sphere, 0.0, [(-1.2, 1.2)] * 3, 20)
+    >>> bool(np.allclose(np.linalg.norm(m.vertices, axis=1), 1.0, atol=0.02))
+    True
+    """
+    level = check_scalar(level, "level")
+    check_choice(inside, "inside", ("above", "below"))
+    if grid is None:
+        if bounds is None or resolution is None:
+            raise ValueError("give `bounds` and `resolution`, or a `grid`")
+        grid = make_grid(bounds, resolution)
+    elif not isinstance(grid, Grid):
+        raise TypeError(f"`grid` must be a Grid (see make_grid), got {describe(grid)}")
+    V = sample_field(field, grid)
+    if not np.all(np.isfinite(V)):
+        raise ValueError(f"the field has {int(np.size(V) - np.isfinite(V).sum())} "
+                         "non-finite samples on the grid")
+    empty = Mesh(np.zeros((0, 3)), np.zeros((0, 3), np.intp), np.zeros((0, 3)), grid, level)
+    vmin, vmax = float(V.min()), float(V.max())
+    if not vmin < level < vmax:
+        empty.status = (f"no surface: level {level:g} is outside the sampled field range "
+                        f"[{vmin:.4g}, {vmax:.4g}]")
+        return empty
+    from skimage.measure import marching_cubes  # imported here: the package loads fast
+
+    # scikit-image's normals point down the gradient; "ascent" winds the triangles
+    # counter-clockwise seen from there. Flip the field for "below" so that both
+    # normals and winding point out of the solid.
+    sign = 1.0 if inside == "above" else -1.0
+    verts, faces, normals, _ = marching_cubes(sign * V, sign * level, spacing=grid.spacing,
+                                              gradient_direction="ascent")
+    # scikit-image returns float32 (about 1e-7 relative): ample next to the grid spacing
+    verts = verts.astype(float) + np.asarray(grid.origin)
+    normals = normals.astype(float)
+    nrm = np.linalg.norm(normals, axis=1, keepdims=True)
+    normals = normals / np.where(nrm > 0, nrm, 1.0)
+    return Mesh(verts, faces.astype(np.intp), normals, grid, level)

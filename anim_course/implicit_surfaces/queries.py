@@ -1,0 +1,316 @@
+"""Queries that implicit surfaces make easy: inside/outside/on and ray intersection.
+
+The notes list them as the strengths of the representation (隐式曲面的性质): one
+evaluation of :math:`f` classifies a point (可有效判断一个点是否位于曲面的内部), and a
+ray :math:`\\mathbf P(t) = \\mathbf O + t\\mathbf d` meets the surface where the 1D function
+:math:`g(t) = f(\\mathbf O + t\\mathbf d) - c` changes sign (有效的曲面求交计算): march in
+steps to find a bracket :math:`[t_k, t_{k+1}]` with a sign change, then bisect it.
+
+Examples
+--------
+>>> import numpy as np
+>>> ball = lambda P: 1.0 - np.linalg.norm(P, axis=1)
+>>> classify(ball([[0, 0, 0], [2, 0, 0], [1, 0, 0]]))
+array([ 1, -1,  0])
+>>> hits = ray_intersect(ball, [[-3, 0, 0]], [[1, 0, 0]], t_max=6.0)
+>>> bool(hits.hit[0]), round(float(hits.t[0]), 9)
+(True, 2.0)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._checks import as_array, as_points, check_callable, check_choice, check_int
+from .._checks import check_positive, check_scalar, describe
+
+__all__ = ["INSIDE", "OUTSIDE", "ON", "classify", "classify_points", "field_normals",
+           "RayHits", "ray_intersect"]
+
+INSIDE, OUTSIDE, ON = 1, -1, 0
+
+
+def classify(values, level=0.0, *, tol=0.0, inside="above"):
+    """Classify points by the value of the implicit function (点的分类).
+
+    Parameters
+    ----------
+    values : array_like
+        :math:`f` at the points.
+    level : float, optional
+        The threshold :math:`c` (the surface is :math:`f = c`).
+    tol : float, optional
+        Values within ``tol`` of the level count as on the surface (>= 0).
+    inside : {"above", "below"}, optional
+        ``"above"``: inside is :math:`f > c` (the notes' first convention, metaballs);
+        ``"below"``: inside is :math:`f < c` (the equivalent second one, distances).
+
+    Returns
+    -------
+    numpy.ndarray of int
+        :data:`INSIDE` (1), :data:`OUTSIDE` (-1) or :data:`ON` (0) per point.
+
+    Raises
+    ------
+    ValueError
+        Negative ``tol``, NaN values, unknown ``inside``.
+
+    References
+    ----------
+    J. Bloomenthal (ed.), *Introduction to Implicit Surfaces*, Morgan Kaufmann, 1997.
+
+    Examples
+    --------
+    >>> classify([0.2, -0.1, 1e-9], tol=1e-6, inside="below")
+    array([-1,  1,  0])
+    """
+    v = as_array(values, "values")
+    c = check_scalar(level, "level")
+    tol = check_positive(tol, "tol", allow_zero=True)
+    check_choice(inside, "inside", ("above", "below"))
+    g = (v - c) if inside == "above" else (c - v)
+    out = np.where(g > tol, INSIDE, np.where(g < -tol, OUTSIDE, ON))
+    return out.astype(int)
+
+
+def classify_points(field, points, level=0.0, *, tol=0.0, inside="above"):
+    """:func:`classify` for points given by position: evaluates ``field(points)``.
+
+    Parameters
+    ----------
+    field : callable
+        ``field(points (n, 3)) -> (n,)``.
+    points : array_like, shape (n, 3)
+    level, tol, inside
+        As in :func:`classify`.
+
+    Returns
+    -------
+    numpy.ndarray of int
+
+    Raises
+    ------
+    ValueError
+        As :func:`classify`; wrong point shape.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> classify_points(lambda P: 1 - np.sum(P**2, 1), [[0, 0, 0], [0, 2, 0]])
+    array([ 1, -1])
+    """
+    check_callable(field, "field")
+    P = as_points(points, "points", dim=3, min_points=0)
+    return classify(field(P), level, tol=tol, inside=inside)
+
+
+def field_normals(field, points, *, inside="above", h=1e-6):
+    """Outward unit normals :math:`\\mp\\nabla f/\\lVert\\nabla f\\rVert` at points.
+
+    Uses ``field.gradient(points)`` when the field has one (metaball and convolution
+    fields do), otherwise central differences with step ``h``.
+
+    Parameters
+    ----------
+    field : callable
+    points : array_like, shape (n, 3)
+    inside : {"above", "below"}, optional
+        Outward is down the gradient for ``"above"``, up it for ``"below"``.
+    h : float, optional
+        Finite-difference step.
+
+    Returns
+    -------
+    normals : numpy.ndarray, shape (n, 3)
+        Unit vectors; a zero gradient (a critical point) gives a zero row.
+
+    Raises
+    ------
+    ValueError
+        Wrong shapes, ``h <= 0``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> field_normals(lambda P: 1 - np.sum(P**2, 1), [[0.0, 0.0, 2.0]]).round(6)
+    array([[0., 0., 1.]])
+    """
+    check_callable(field, "field")
+    P = as_points(points, "points", dim=3, min_points=0)
+    check_choice(inside, "inside", ("above", "below"))
+    h = check_positive(h, "h")
+    if hasattr(field, "gradient"):
+        G = np.asarray(field.gradient(P), dtype=float)
+    else:
+        E = np.eye(3) * h
+        stacked = np.concatenate([P + e for e in E] + [P - e for e in E])  # 6 offsets
+        v = np.asarray(field(stacked), dtype=float).reshape(6, len(P))
+        G = ((v[:3] - v[3:]) / (2 * h)).T
+    n = np.linalg.norm(G, axis=1, keepdims=True)
+    N = np.where(n > 0, G / np.where(n > 0, n, 1.0), 0.0)
+    return (-N if inside == "above" else N) + 0.0  # + 0.0: no negative zeros
+
+
+@dataclass
+class RayHits:
+    """The result of :func:`ray_intersect`.
+
+    Attributes
+    ----------
+    hit : numpy.ndarray of bool, shape (n,)
+        Whether ray ``i`` meets the surface within ``[0, t_max]``.
+    t : numpy.ndarray, shape (n,)
+        Ray parameter of the first crossing (``inf`` for a miss).
+    points : numpy.ndarray, shape (n, 3)
+        The crossing points (rows of missed rays are NaN: select with ``hit``).
+    entering : numpy.ndarray of bool, shape (n,)
+        True where the ray goes from outside to inside at the crossing.
+    residual : numpy.ndarray, shape (n,)
+        :math:`|f(\\mathbf P) - c|` at the crossing (0 for a miss).
+    evaluations : int
+        Field evaluations (points) spent.
+    status : str
+        ``"ok"`` or a summary of the misses.
+    """
+
+    hit: np.ndarray
+    t: np.ndarray
+    points: np.ndarray
+    entering: np.ndarray
+    residual: np.ndarray
+    evaluations: int
+    status: str = "ok"
+
+
+def ray_intersect(field, origins, directions, level=0.0, *, t_max=10.0, n_steps=128,
+                  tol=1e-10, inside="above", max_iter=100):
+    """First intersection of rays with the surface :math:`f = c`: march, then bisect.
+
+    For each ray :math:`\\mathbf P(t) = \\mathbf O + t\\,\\hat{\\mathbf d}` the function
+    :math:`g(t) = f(\\mathbf P(t)) - c` is sampled at ``n_steps + 1`` equally spaced
+    :math:`t \\in [0, t_{\\max}]` (all rays at once); the first interval with a sign
+    change is a bracket that bisection shrinks below ``tol`` (all bracketed rays at
+    once). A crossing is found if the surface is not thinner than the step
+    :math:`t_{\\max}/n_{\\text{steps}}`.
+
+    Parameters
+    ----------
+    field : callable
+        ``field(points (n, 3)) -> (n,)``.
+    origins : array_like, shape (n, 3) or (3,)
+    directions : array_like, shape (n, 3) or (3,)
+        Non-zero; normalised here, so ``t`` is a distance.
+    level : float, optional
+        Threshold :math:`c`.
+    t_max : float, optional
+        Length of the ray segment searched (> 0).
+    n_steps : int, optional
+        Marching steps (>= 1).
+    tol : float, optional
+        Width of the final bracket (> 0).
+    inside : {"above", "below"}, optional
+        As in :func:`classify` (only ``entering`` depends on it).
+    max_iter : int, optional
+        Bisection iterations at most.
+
+    Returns
+    -------
+    RayHits
+
+    Raises
+    ------
+    ValueError
+        Zero direction, mismatched shapes, bad parameters, or a field returning the
+        wrong number of values or NaN.
+
+    References
+    ----------
+    J. C. Hart, "Sphere tracing: a geometric method for the antialiased ray tracing of
+    implicit surfaces", The Visual Computer 12, 1996 (marching with a bracket is the
+    method that needs no Lipschitz bound); J. F. Blinn, 1982.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> ball = lambda P: 1.0 - np.sum(P**2, axis=1)
+    >>> r = ray_intersect(ball, [[0, 0, -5], [3, 0, -5]], [0, 0, 1])
+    >>> r.hit.tolist(), round(float(r.t[0]), 8), r.status
+    ([True, False], 4.0, '1 of 2 rays miss the surface')
+    """
+    check_callable(field, "field")
+    O = as_array(origins, "origins")
+    D = as_array(directions, "directions")
+    O = O[None] if O.ndim == 1 else O
+    D = D[None] if D.ndim == 1 else D
+    if O.ndim != 2 or O.shape[1] != 3:
+        raise ValueError(f"`origins` must have shape (n, 3) or (3,), got {describe(O)}")
+    if D.ndim != 2 or D.shape[1] != 3:
+        raise ValueError(f"`directions` must have shape (n, 3) or (3,), got {describe(D)}")
+    try:
+        O, D = np.broadcast_arrays(O, D)
+    except ValueError:
+        raise ValueError(f"`origins` ({len(O)} rows) and `directions` ({len(D)} rows) "
+                         "must have the same number of rays (or one of them one)") from None
+    nd = np.linalg.norm(D, axis=1)
+    if np.any(nd == 0):
+        raise ValueError(f"`directions` must be non-zero, rows {np.flatnonzero(nd == 0)[:5].tolist()} are 0")
+    D = D / nd[:, None]
+    c = check_scalar(level, "level")
+    t_max = check_positive(t_max, "t_max")
+    n_steps = check_int(n_steps, "n_steps", low=1)
+    tol = check_positive(tol, "tol")
+    max_iter = check_int(max_iter, "max_iter", low=1)
+    check_choice(inside, "inside", ("above", "below"))
+    n = len(O)
+    sgn = 1.0 if inside == "above" else -1.0
+
+    def g(points):
+        v = np.asarray(field(points), dtype=float)
+        if v.shape != (len(points),):
+            raise ValueError(f"`field` returned {describe(v)} for {len(points)} points")
+        if not np.all(np.isfinite(v)):
+            raise ValueError("`field` returned NaN or inf along the rays")
+        return sgn * (v - c)  # > 0 inside
+
+    # 1) march: g at t_k = k t_max / n_steps for every ray at once
+    ts = np.linspace(0.0, t_max, n_steps + 1)
+    Pm = O[:, None, :] + ts[None, :, None] * D[:, None, :]
+    G = g(Pm.reshape(-1, 3)).reshape(n, n_steps + 1)
+    evaluations = G.size
+    s = np.sign(G)
+    change = (s[:, :-1] * s[:, 1:] < 0) | ((s[:, 1:] == 0) & (s[:, :-1] != 0))
+    hit = change.any(axis=1)
+    k = np.argmax(change, axis=1)
+    t = np.full(n, np.inf)
+    entering = np.zeros(n, bool)
+    residual = np.zeros(n)
+    points = np.full((n, 3), np.nan)
+    on_start = (s[:, 0] == 0)
+    hit |= on_start
+    idx = np.flatnonzero(hit & ~on_start)
+    # 2) bisection on the brackets [t_k, t_k+1], all bracketed rays at once
+    lo, hi = ts[k[idx]], ts[k[idx] + 1]
+    glo = G[idx, k[idx]]
+    for _ in range(max_iter):  # iterations, not rays
+        if hi.size == 0 or np.max(hi - lo) <= tol:
+            break
+        mid = 0.5 * (lo + hi)
+        gm = g(O[idx] + mid[:, None] * D[idx])
+        evaluations += gm.size
+        same = np.sign(gm) == np.sign(glo)
+        lo = np.where(same, mid, lo)
+        glo = np.where(same, gm, glo)
+        hi = np.where(same, hi, mid)
+    t[idx] = 0.5 * (lo + hi)
+    entering[idx] = G[idx, k[idx]] < 0
+    t[on_start] = 0.0
+    hit_idx = np.flatnonzero(hit)
+    points[hit_idx] = O[hit_idx] + t[hit_idx, None] * D[hit_idx]
+    if hit_idx.size:
+        residual[hit_idx] = np.abs(g(points[hit_idx]))
+        evaluations += hit_idx.size
+    misses = int(n - hit.sum())
+    status = "ok" if misses == 0 else f"{misses} of {n} rays miss the surface"
+    return RayHits(hit, t, points, entering, residual, evaluations, status)
