@@ -29,9 +29,9 @@ from .convolution import (ConvolutionField, convolution_field, point_skeleton_fi
                           polyline_segments, segment_field_quadrature,
                           segments_as_point_blobs, triangle_field)
 from .csg import blended_union, complement, difference, intersection, union
-from .polygonize import Mesh, polygonize, sample_field  # (scikit-image loads on first use)
+from .polygonize import Mesh, mesh_components, polygonize, sample_field  # skimage: on use
 from .queries import (INSIDE, ON, OUTSIDE, RayHits, classify, classify_points,
-                      field_normals, ray_intersect)
+                      field_normals, ray_intersect, RaycastImage, raycast_image)
 
 __all__ = [
     "KERNELS", "kernel_names",
@@ -44,6 +44,6 @@ __all__ = [
     "segment_field_quadrature", "segments_as_point_blobs", "triangle_field",
     "union", "intersection", "difference", "complement", "blended_union",
     "INSIDE", "OUTSIDE", "ON", "classify", "classify_points", "field_normals",
-    "RayHits", "ray_intersect",
-    "Mesh", "polygonize", "sample_field",
+    "RayHits", "ray_intersect", "RaycastImage", "raycast_image",
+    "Mesh", "polygonize", "sample_field", "mesh_components",
 ]

@@ -82,7 +82,7 @@ def _weights(weights, k, name="weights"):
     return w
 
 
-def convolution_field(points, segments, a, weights=None, *, gradient=False, chunk=32768):
+def convolution_field(points, segments, a, weights=None, *, gradient=False, chunk=8192):
     """Field of line-segment skeletons convolved with the Gaussian, in closed form (erf).
 
     .. math:: f(\\mathbf P) = \\sum_j w_j\\, e^{-a^2 p_j^2}\\,\\frac{\\sqrt\\pi}{2a}
@@ -136,19 +136,23 @@ def convolution_field(points, segments, a, weights=None, *, gradient=False, chun
     u = (S[:, 1] - A) / L[:, None]
     F = np.empty(len(P))
     G = np.empty((len(P), 3)) if gradient else None
+    AU = np.einsum("kc,kc->k", A, u)
+    AA = np.einsum("kc,kc->k", A, A)
     for s in range(0, len(P), chunk):  # blocks of points
-        d = P[s:s + chunk, None, :] - A[None]              # d = P - A      (n, k, 3)
-        t0 = np.einsum("nkc,kc->nk", d, u)                  # t0 = d . u
-        d2 = np.einsum("nkc,nkc->nk", d, d)
+        X = P[s:s + chunk]
+        XX = np.einsum("nc,nc->n", X, X)
+        t0 = X @ u.T - AU                                   # t0 = (P - A) . u   (n, k)
+        d2 = np.maximum(XX[:, None] - 2 * X @ A.T + AA, 0)  # |P - A|^2
         p2 = np.maximum(d2 - t0 * t0, 0.0)                  # p^2 = |d|^2 - t0^2
         f = np.exp(-a * a * p2) * (_SQRT_PI / (2 * a)) * (erf(a * (L - t0)) + erf(a * t0))
         F[s:s + chunk] = f @ w
         if gradient:
-            hA = np.exp(-a * a * d2)                         # h(|P - A|)
-            hB = np.exp(-a * a * (d2 - 2 * t0 * L + L * L))  # h(|P - B|)
-            dperp = d - t0[..., None] * u[None]
-            g = -2 * a * a * dperp * f[..., None] + (hA - hB)[..., None] * u[None]
-            G[s:s + chunk] = np.einsum("nkc,k->nc", g, w)
+            hA = np.exp(-a * a * d2)                            # h(|P - A|)
+            hB = np.exp(-a * a * np.maximum(d2 - 2 * t0 * L + L * L, 0))  # h(|P - B|)
+            fw = f * w
+            # sum_k w_k [-2a^2 (P - A_k - t0 u_k) f_k + u_k (hA_k - hB_k)]
+            G[s:s + chunk] = (-2 * a * a * (X * fw.sum(axis=1)[:, None] - fw @ A - (fw * t0) @ u)
+                              + ((hA - hB) * w) @ u)
     return (F, G) if gradient else F
 
 
@@ -195,7 +199,7 @@ def segment_field_quadrature(points, segments, a, weights=None, *, n=16):
     return point_skeleton_field(P, Q.reshape(-1, 3), a, qw)
 
 
-def point_skeleton_field(points, skeleton_points, a, weights=None, *, chunk=32768):
+def point_skeleton_field(points, skeleton_points, a, weights=None, *, chunk=8192):
     """A point skeleton: :math:`f(\\mathbf P) = \\sum_j w_j\\, h(\\lVert\\mathbf P - \\mathbf Q_j\\rVert)`.
 
     (The convolution of a point with the kernel is the kernel itself; this is also a
@@ -233,9 +237,11 @@ def point_skeleton_field(points, skeleton_points, a, weights=None, *, chunk=3276
     a = check_positive(a, "a")
     w = _weights(weights, len(Q))
     F = np.empty(len(P))
+    QQ = np.einsum("kc,kc->k", Q, Q)
     for s in range(0, len(P), chunk):  # blocks of points
-        d = P[s:s + chunk, None, :] - Q[None]
-        F[s:s + chunk] = np.exp(-a * a * np.einsum("nkc,nkc->nk", d, d)) @ w
+        X = P[s:s + chunk]
+        d2 = np.maximum(np.einsum("nc,nc->n", X, X)[:, None] - 2 * X @ Q.T + QQ, 0.0)
+        F[s:s + chunk] = np.exp(-a * a * d2) @ w
     return F
 
 

@@ -22,7 +22,7 @@ import numpy as np
 from .._checks import as_array, check_choice, check_scalar, describe
 from .grid import Grid, make_grid
 
-__all__ = ["Mesh", "sample_field", "polygonize"]
+__all__ = ["Mesh", "sample_field", "polygonize", "mesh_components"]
 
 
 @dataclass
@@ -191,3 +191,43 @@ def polygonize(field, level, bounds=None, resolution=None, *, grid=None, inside=
     nrm = np.linalg.norm(normals, axis=1, keepdims=True)
     normals = normals / np.where(nrm > 0, nrm, 1.0)
     return Mesh(verts, faces.astype(np.intp), normals, grid, level)
+
+
+def mesh_components(mesh: Mesh) -> int:
+    """Number of connected pieces of a mesh (the surface's topology at a glance).
+
+    Two metaballs far apart give 2; when they come close enough to merge, 1. The
+    implicit representation handles this topology change (拓扑变化) with no extra work.
+
+    Parameters
+    ----------
+    mesh : Mesh
+
+    Returns
+    -------
+    int
+        0 for an empty mesh.
+
+    Examples
+    --------
+    >>> from anim_course.implicit_surfaces import MetaballField
+    >>> two = MetaballField([[-1, 0, 0], [1, 0, 0]], 1.0)
+    >>> mesh_components(polygonize(two, 0.5, [(-2, 2), (-1, 1), (-1, 1)], 20))
+    2
+    """
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    if not isinstance(mesh, Mesh):
+        raise TypeError(f"`mesh` must be a Mesh from polygonize, got {describe(mesh)}")
+    if len(mesh.faces) == 0:
+        return 0
+    f = mesh.faces
+    i = np.concatenate([f[:, 0], f[:, 1], f[:, 2]])
+    j = np.concatenate([f[:, 1], f[:, 2], f[:, 0]])
+    n = len(mesh.vertices)
+    A = coo_matrix((np.ones(len(i)), (i, j)), shape=(n, n))
+    used = np.zeros(n, bool)
+    used[f.ravel()] = True
+    _, labels = connected_components(A, directed=False)
+    return int(len(np.unique(labels[used])))

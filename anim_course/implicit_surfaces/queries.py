@@ -27,7 +27,7 @@ from .._checks import as_array, as_points, check_callable, check_choice, check_i
 from .._checks import check_positive, check_scalar, describe
 
 __all__ = ["INSIDE", "OUTSIDE", "ON", "classify", "classify_points", "field_normals",
-           "RayHits", "ray_intersect"]
+           "RayHits", "ray_intersect", "RaycastImage", "raycast_image"]
 
 INSIDE, OUTSIDE, ON = 1, -1, 0
 
@@ -314,3 +314,107 @@ def ray_intersect(field, origins, directions, level=0.0, *, t_max=10.0, n_steps=
     misses = int(n - hit.sum())
     status = "ok" if misses == 0 else f"{misses} of {n} rays miss the surface"
     return RayHits(hit, t, points, entering, residual, evaluations, status)
+
+
+@dataclass
+class RaycastImage:
+    """A picture of an implicit surface made by casting one ray per pixel.
+
+    Attributes
+    ----------
+    shade : numpy.ndarray, shape (height, width)
+        Lambert shading in [0, 1] (0 where the ray misses).
+    depth : numpy.ndarray, shape (height, width)
+        Distance to the surface (``inf`` where the ray misses).
+    hit : numpy.ndarray of bool, shape (height, width)
+    evaluations : int
+        Field evaluations spent: the cost of drawing the surface directly (绘制慢).
+    """
+
+    shade: np.ndarray
+    depth: np.ndarray
+    hit: np.ndarray
+    evaluations: int
+
+
+def raycast_image(field, level=0.0, *, eye=(0.0, -4.0, 1.0), target=(0.0, 0.0, 0.0),
+                  up=(0.0, 0.0, 1.0), fov=40.0, width=96, height=96, t_max=8.0,
+                  n_steps=96, light=(0.4, -1.0, 0.8), inside="above"):
+    """Draw the surface :math:`f = c` directly by ray casting (no polygons).
+
+    A pinhole camera at ``eye`` looks at ``target``; each pixel's ray is intersected
+    with :func:`ray_intersect` and shaded with :math:`\\max(0, \\mathbf n\\cdot\\mathbf l)`
+    using :func:`field_normals`. It shows why rendering an implicit surface is slow:
+    every pixel costs ``n_steps`` field evaluations plus the bisection.
+
+    Parameters
+    ----------
+    field : callable
+    level : float, optional
+    eye, target, up : array_like of 3 floats, optional
+        Camera position, point looked at, and up direction (not parallel to the view).
+    fov : float, optional
+        Vertical field of view in degrees (0 < fov < 180).
+    width, height : int, optional
+        Image size in pixels.
+    t_max, n_steps : optional
+        As in :func:`ray_intersect`.
+    light : array_like of 3 floats, optional
+        Direction towards the light.
+    inside : {"above", "below"}, optional
+
+    Returns
+    -------
+    RaycastImage
+
+    Raises
+    ------
+    ValueError
+        Bad camera (``up`` parallel to the view, eye at target) or parameters.
+
+    References
+    ----------
+    J. F. Blinn, "A generalization of algebraic surface drawing", 1982 (blobs drawn by
+    scan-line root finding); J. C. Hart, 1996.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> img = raycast_image(lambda P: 1 - np.sum(P**2, 1), width=8, height=8, n_steps=32)
+    >>> img.shade.shape, bool(img.hit[4, 4]), bool(img.hit[0, 0])
+    ((8, 8), True, False)
+    """
+    check_callable(field, "field")
+    E = as_array(eye, "eye", shape=(3,))
+    T = as_array(target, "target", shape=(3,))
+    U = as_array(up, "up", shape=(3,))
+    Lgt = as_array(light, "light", shape=(3,))
+    fov = check_scalar(fov, "fov", low=0.0, high=180.0, low_inclusive=False, high_inclusive=False)
+    width = check_int(width, "width", low=1)
+    height = check_int(height, "height", low=1)
+    fwd = T - E
+    if np.linalg.norm(fwd) == 0:
+        raise ValueError("`eye` and `target` must differ")
+    fwd = fwd / np.linalg.norm(fwd)
+    right = np.cross(fwd, U)
+    if np.linalg.norm(right) < 1e-12:
+        raise ValueError("`up` must not be parallel to the viewing direction")
+    right /= np.linalg.norm(right)
+    upv = np.cross(right, fwd)
+    half = np.tan(np.radians(fov) / 2)
+    ys = (1 - 2 * (np.arange(height) + 0.5) / height) * half
+    xs = (2 * (np.arange(width) + 0.5) / width - 1) * half * width / height
+    X, Y = np.meshgrid(xs, ys)
+    D = fwd + X.reshape(-1, 1) * right + Y.reshape(-1, 1) * upv
+    hits = ray_intersect(field, E, D, level, t_max=t_max, n_steps=n_steps, inside=inside)
+    shade = np.zeros(width * height)
+    idx = np.flatnonzero(hits.hit)
+    evaluations = hits.evaluations
+    if idx.size:
+        N = field_normals(field, hits.points[idx], inside=inside)
+        evaluations += 0 if hasattr(field, "gradient") else 6 * idx.size
+        lvec = Lgt / np.linalg.norm(Lgt)
+        shade[idx] = np.clip(N @ lvec, 0.0, 1.0) * 0.85 + 0.15
+    depth = np.where(hits.hit, hits.t, np.inf)
+    return RaycastImage(shade.reshape(height, width), depth.reshape(height, width),
+                        hits.hit.reshape(height, width), int(evaluations))

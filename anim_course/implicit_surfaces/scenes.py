@@ -1,0 +1,136 @@
+"""Small example scenes for the notebook and the benchmark (generated, no files).
+
+Examples
+--------
+>>> F = blobby_character()
+>>> len(F.centers) >= 8
+True
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._checks import check_int, check_positive
+from .convolution import polyline_segments
+from .fields import MetaballField
+
+__all__ = ["two_balls", "blobby_character", "stick_figure", "random_metaballs"]
+
+
+def two_balls(d, R=1.0, kernel="wyvill") -> MetaballField:
+    """Two equal balls on the x axis, their centres ``d`` apart (the merging demo).
+
+    Parameters
+    ----------
+    d : float
+        Centre distance (>= 0).
+    R : float, optional
+        Effective radius of both.
+    kernel : str, optional
+
+    Returns
+    -------
+    MetaballField
+
+    Examples
+    --------
+    >>> two_balls(1.0).centers[:, 0]
+    array([-0.5,  0.5])
+    """
+    d = check_positive(d, "d", allow_zero=True)
+    return MetaballField([[-d / 2, 0, 0], [d / 2, 0, 0]], R, kernel=kernel)
+
+
+def blobby_character() -> MetaballField:
+    """A snowman-like character from eleven Wyvill balls (head, body, arms, legs, nose).
+
+    Threshold 0.5 gives a body whose parts melt into each other at the joints.
+
+    Returns
+    -------
+    MetaballField
+
+    Examples
+    --------
+    >>> blobby_character().radii.shape
+    (11,)
+    """
+    centers = np.array([
+        [0.0, 0.0, 1.55],    # head
+        [0.0, 0.0, 0.85],    # chest
+        [0.0, 0.0, 0.35],    # belly
+        [-0.55, 0.0, 1.0],   # left upper arm
+        [-0.95, 0.0, 0.75],  # left hand
+        [0.55, 0.0, 1.0],    # right upper arm
+        [0.95, 0.0, 1.25],   # right hand (waving)
+        [-0.25, 0.0, -0.25],  # left leg
+        [-0.3, -0.1, -0.75],  # left foot
+        [0.25, 0.0, -0.25],  # right leg
+        [0.0, -0.32, 1.6],   # nose
+    ])
+    radii = np.array([0.62, 0.8, 0.85, 0.5, 0.45, 0.5, 0.45, 0.55, 0.55, 0.55, 0.25])
+    weights = np.array([1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.2])
+    return MetaballField(centers, radii, weights)
+
+
+def stick_figure() -> np.ndarray:
+    """The segments ``(k, 2, 3)`` of a stick skeleton: spine, two arms bent at the
+    elbows, two legs bent at the knees.
+
+    Returns
+    -------
+    numpy.ndarray, shape (9, 2, 3)
+
+    Examples
+    --------
+    >>> stick_figure().shape
+    (9, 2, 3)
+    """
+    joints = np.array([
+        [0.0, 0.0, 0.0],     # 0 pelvis
+        [0.0, 0.0, 1.0],     # 1 neck
+        [-0.6, 0.0, 0.7],    # 2 left elbow
+        [-0.8, 0.0, 1.3],    # 3 left hand
+        [0.6, 0.0, 0.7],     # 4 right elbow
+        [1.1, 0.0, 0.4],     # 5 right hand
+        [-0.35, 0.0, -0.8],  # 6 left knee
+        [-0.3, 0.0, -1.5],   # 7 left foot
+        [0.4, 0.0, -0.7],    # 8 right knee
+        [0.5, 0.0, -1.5],    # 9 right foot
+    ])
+    edges = np.array([[0, 1], [1, 2], [2, 3], [1, 4], [4, 5], [0, 6], [6, 7], [0, 8], [8, 9]])
+    return polyline_segments(joints, edges)
+
+
+def random_metaballs(n=20, rng=None, *, box=1.0, radii=(0.35, 0.6)) -> MetaballField:
+    """``n`` Wyvill balls with uniform random centres in ``[-box, box]^3``.
+
+    Parameters
+    ----------
+    n : int, optional
+    rng : numpy.random.Generator or int, optional
+        ``numpy.random.default_rng(seed)`` (or the seed itself).
+    box : float, optional
+    radii : (float, float), optional
+        Range of the effective radii.
+
+    Returns
+    -------
+    MetaballField
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> F = random_metaballs(5, np.random.default_rng(0))
+    >>> F.centers.shape
+    (5, 3)
+    """
+    n = check_int(n, "n", low=1)
+    box = check_positive(box, "box")
+    if not isinstance(rng, np.random.Generator):
+        rng = np.random.default_rng(rng)
+    lo, hi = (check_positive(r, "radii") for r in radii)
+    C = rng.uniform(-box, box, (n, 3))
+    R = rng.uniform(lo, hi, n)
+    return MetaballField(C, R)

@@ -1,0 +1,57 @@
+"""The notebook's panels build and update (headless), and the example scenes behave."""
+
+import numpy as np
+import pytest
+
+from anim_course.implicit_surfaces import mesh_components, polygonize, raycast_image
+from anim_course.implicit_surfaces.scenes import (blobby_character, random_metaballs,
+                                                  stick_figure, two_balls)
+
+
+def test_two_balls_merge_when_the_midpoint_value_exceeds_the_threshold():
+    c = 0.5
+    for d, pieces in ((1.8, 2), (1.2, 1)):
+        F = two_balls(d)
+        mesh = polygonize(F, c, [(-d / 2 - 1.1, d / 2 + 1.1), (-1.1, 1.1), (-1.1, 1.1)], 40)
+        f_mid = float(F(np.zeros((1, 3)))[0])
+        assert (f_mid > c) == (pieces == 1)
+        assert mesh_components(mesh) == pieces
+
+
+def test_character_is_one_piece_and_random_scene_is_reproducible():
+    mesh = polygonize(blobby_character(), 0.5, [(-1.6, 1.6), (-1.0, 1.0), (-1.3, 2.3)], 40)
+    assert mesh.ok and mesh_components(mesh) == 1
+    a = random_metaballs(7, np.random.default_rng(3))
+    b = random_metaballs(7, np.random.default_rng(3))
+    np.testing.assert_array_equal(a.centers, b.centers)
+    assert stick_figure().shape == (9, 2, 3)
+
+
+def test_raycast_image_silhouette_of_a_ball():
+    F = two_balls(0.0)  # one ball of weight 2 at the origin
+    img = raycast_image(F, 1.0, eye=(0, -4, 0), target=(0, 0, 0), width=24, height=24,
+                        fov=30.0, n_steps=64)
+    assert img.hit[12, 12] and not img.hit[0, 0]
+    assert np.all(np.isinf(img.depth[~img.hit]))
+    assert img.evaluations >= 24 * 24 * 65
+    with pytest.raises(ValueError, match="`up` must not be parallel"):
+        raycast_image(F, 1.0, eye=(0, 0, 4), up=(0, 0, 1))
+
+
+def test_widgets_build_and_update():
+    pytest.importorskip("pyvista")
+    from anim_course.implicit_surfaces import widgets as W
+
+    m = W.MergeExplorer(resolution=24, n_frames=5)
+    assert m.explorer.last_error is None
+    m.explorer.set(d=0.8)
+    assert m.explorer.last_error is None
+    assert m.poly.n_points > 0
+    m.frame.value = 4   # the Play sweep moves the distance slider
+    assert m.explorer.controls["d"].value == pytest.approx(m.d_values[4], abs=0.01)
+    assert W.kernel_panel().png()[:4] == b"\x89PNG"
+    ball = lambda P: 1 - np.linalg.norm(P, axis=1)
+    box = lambda P: 0.7 - np.max(np.abs(P - [0.6, 0, 0]), axis=1)
+    assert W.csg_panel(ball, box).png()[:4] == b"\x89PNG"
+    panel = W.slice_panel(ball, 0.0, samples=[[0, 0], [2, 0], [1, 0]])
+    assert panel.counts == {"inside": 1, "outside": 1, "on": 1}
