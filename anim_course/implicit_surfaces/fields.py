@@ -312,14 +312,19 @@ def metaball_grid(centers, radii, weights=None, kernel="wyvill", *, grid=None,
     total = int(cnt.sum())
     if total == 0:
         return V.reshape(grid.shape)
-    # 4) the (sample, ball) pairs of all rows, at once
-    row = np.repeat(np.arange(len(cnt)), cnt)
-    iz = np.arange(total) - np.repeat(np.cumsum(cnt) - cnt, cnt) + zlo[row]
-    dz = o[2] + h[2] * iz - C[ball[row], 2]
-    q = np.sqrt(dxy2[row] + dz * dz) / R[ball[row]]
-    fq = np.where(q < K.support, K.f(q), 0.0)  # F = sum_i w_i f_i(r_i)
-    flat = (ix[row] * n[1] + iy[row]) * n[2] + iz
-    V = np.bincount(flat, weights=w[ball[row]] * fq, minlength=grid.size)
+    # 4) the (sample, ball) pairs of all rows, at once: per-row quantities are
+    #    expanded with np.repeat, the z index runs along each row
+    rb = ball  # ball of each row
+    iz = np.arange(total) - np.repeat(np.cumsum(cnt) - cnt - zlo, cnt)
+    dz = h[2] * iz + np.repeat(o[2] - C[rb, 2], cnt)
+    q2 = (np.repeat(dxy2, cnt) + dz * dz) * np.repeat(1.0 / R[rb] ** 2, cnt)
+    if K.f_q2 is not None:
+        fq = K.f_q2(np.minimum(q2, K.support ** 2))  # polynomial in q^2: no square root
+    else:
+        q = np.sqrt(q2)
+        fq = np.where(q < K.support, K.f(q), 0.0)
+    flat = np.repeat((ix * n[1] + iy) * n[2], cnt) + iz
+    V = np.bincount(flat, weights=np.repeat(w[rb], cnt) * fq, minlength=grid.size)
     return V.reshape(grid.shape)
 
 

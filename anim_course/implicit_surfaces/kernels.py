@@ -79,6 +79,12 @@ def _wyvill_q(q):
     return np.where(q < 1.0, f, 0.0)
 
 
+def _wyvill_q2(s):
+    # the same polynomial written in s = q^2 (valid for 0 <= s <= 1)
+    a, b, c, d = WYVILL_COEFFICIENTS
+    return (((a * s + b) * s + c) * s + d) / 9.0
+
+
 def _wyvill_dq(q):
     # df/dq = (-24 q^5 + 68 q^3 - 44 q) / 9 = 4 q (-6 q^4 + 17 q^2 - 11) / 9
     s = q * q
@@ -532,6 +538,9 @@ class Kernel:
     compact : bool
         True when the support is exact (Wyvill, Nishimura), False when it is a
         truncation of an infinite tail (Blinn, Gaussian).
+    f_q2 : callable or None
+        :math:`f` as a function of :math:`q^2` on :math:`[0, \\text{support}^2]` when that
+        needs no square root (Wyvill: only even powers).
     """
 
     name: str
@@ -540,11 +549,12 @@ class Kernel:
     df_over_q: Callable
     support: float
     compact: bool
+    f_q2: Callable | None = None
 
 
 #: name -> :class:`Kernel`
 KERNELS = {
-    "wyvill": Kernel("wyvill", _wyvill_q, _wyvill_dq, _wyvill_g, 1.0, True),
+    "wyvill": Kernel("wyvill", _wyvill_q, _wyvill_dq, _wyvill_g, 1.0, True, _wyvill_q2),
     "nishimura": Kernel("nishimura", _nishimura_q, _nishimura_dq, _nishimura_g, 1.0, True),
     "blinn": Kernel("blinn", _blinn_q, _blinn_dq, _blinn_g,
                     float(np.sqrt(-np.log(TRUNCATION) / BLINN_BLOBBINESS)), False),

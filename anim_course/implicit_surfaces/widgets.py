@@ -28,7 +28,7 @@ from .queries import INSIDE, ON, OUTSIDE, classify
 from .scenes import two_balls
 
 __all__ = ["to_pyvista", "mesh_plotter", "kernel_panel", "draw_slice", "slice_panel",
-           "MergeExplorer", "merge_animation", "csg_panel", "image_panel"]
+           "BlitPanel", "MergeExplorer", "merge_animation", "csg_panel", "image_panel"]
 
 COLOURS = {"wyvill": "#1f77b4", "nishimura": "#2ca02c", "blinn": "#d62728",
            "gaussian": "#9467bd"}
@@ -205,6 +205,48 @@ def slice_panel(field, level, *, extent=(-2, 2, -2, 2), n=160, z=0.0, axis="z",
 # --------------------------------------------------------------------------------------
 
 
+class BlitPanel(ui.FigurePanel):
+    """A :class:`ui.FigurePanel` that redraws only its moving artists (blitting).
+
+    The axes, ticks, grid and legend are drawn once and kept as a background; each
+    refresh restores it and draws the ``moving`` artists on top. Redrawing a whole
+    figure costs more than a 64³ metaball update, so slider panels use this.
+    """
+
+    def __init__(self, fig, moving, *, dpi=72):
+        super().__init__(fig, dpi=dpi)
+        self.moving = list(moving)
+        for a in self.moving:
+            a.set_animated(True)
+        self._background = None
+
+    def png(self) -> bytes:
+        import io
+
+        from PIL import Image as PILImage
+
+        fig = self.fig
+        if fig.dpi != self.dpi:
+            fig.set_dpi(self.dpi)
+            self._background = None
+        canvas = fig.canvas
+        if self._background is None:
+            canvas.draw()
+            self._background = canvas.copy_from_bbox(fig.bbox)
+        else:
+            canvas.restore_region(self._background)
+        for a in self.moving:
+            a.axes.draw_artist(a)
+        buf = io.BytesIO()
+        PILImage.fromarray(np.asarray(canvas.buffer_rgba())[..., :3]).save(buf, format="png")
+        return buf.getvalue()
+
+    def refresh(self) -> None:
+        t0 = time.perf_counter()
+        self.widget.value = self.png()
+        self.render_ms = 1e3 * (time.perf_counter() - t0)
+
+
 class MergeExplorer:
     """Two Wyvill balls merging as they approach (distance ``d``, threshold ``c``).
 
@@ -232,6 +274,8 @@ class MergeExplorer:
         self.d_values = np.linspace(2.6 * R, 0.2 * R, n_frames)
         self.pv_panel = ui.PyVistaPanel(window_size=window_size)
         p = self.pv_panel.plotter
+        # no multisampling: on a software renderer it costs more than the whole update
+        p.ren_win.SetMultiSamples(0)
         self.poly = pv.PolyData()
         p.add_mesh(self.poly, color="#e6a04a", smooth_shading=True, specular=0.3, name="blob")
         p.add_axes()
@@ -239,7 +283,7 @@ class MergeExplorer:
         p.add_mesh(self.centres, color="k", point_size=8, render_points_as_spheres=True)
         p.camera_position = [(0.0, -6.5, 2.2), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
         self.profile = bool(profile)
-        self.fig_panel, self.ax = ui.figure_panel(figsize=(4.2, 3.2), dpi=72)
+        fig_panel, self.ax = ui.figure_panel(figsize=(4.2, 3.2), dpi=72)
         x = np.linspace(-2.6 * R, 2.6 * R, 400)
         self.x = x
         (self.line,) = self.ax.plot(x, 0 * x, lw=2, label="F(x, 0, 0)")
@@ -248,6 +292,9 @@ class MergeExplorer:
         self.ax.set(xlim=(x[0], x[-1]), ylim=(-0.05, 2.1), xlabel="x",
                     title="field on the line through the centres")
         self.ax.legend(fontsize=8, loc="upper right")
+        fig_panel.fig.canvas.draw()  # settle the constrained layout once, then freeze it
+        fig_panel.fig.set_layout_engine("none")
+        self.fig_panel = BlitPanel(fig_panel.fig, [self.line, self.cline, self.mid], dpi=72)
         controls = {
             "d": ui.slider("distance d", 0.2 * R, 2.6 * R, 0.05 * R, d, continuous=False),
             "c": ui.slider("threshold c", 0.05, 0.95, 0.05, c, continuous=False),
