@@ -43,9 +43,10 @@ def two_balls(d, R=1.0, kernel="wyvill") -> MetaballField:
 
 
 def blobby_character() -> MetaballField:
-    """A snowman-like character from eleven Wyvill balls (head, body, arms, legs, nose).
+    """A small character from Wyvill balls: head with a nose, body, arms, legs, feet.
 
-    Threshold 0.5 gives a body whose parts melt into each other at the joints.
+    Sixteen balls; two with negative weight carve the eye sockets. Threshold 0.5 gives a
+    body whose parts melt into each other at the joints. It faces −y.
 
     Returns
     -------
@@ -54,23 +55,31 @@ def blobby_character() -> MetaballField:
     Examples
     --------
     >>> blobby_character().radii.shape
-    (11,)
+    (16,)
     """
     centers = np.array([
-        [0.0, 0.0, 1.55],    # head
-        [0.0, 0.0, 0.85],    # chest
-        [0.0, 0.0, 0.35],    # belly
-        [-0.55, 0.0, 1.0],   # left upper arm
-        [-0.95, 0.0, 0.75],  # left hand
-        [0.55, 0.0, 1.0],    # right upper arm
-        [0.95, 0.0, 1.25],   # right hand (waving)
-        [-0.25, 0.0, -0.25],  # left leg
-        [-0.3, -0.1, -0.75],  # left foot
-        [0.25, 0.0, -0.25],  # right leg
-        [0.0, -0.32, 1.6],   # nose
+        [0.0, 0.0, 1.6],       # head
+        [0.0, 0.0, 0.95],      # chest
+        [0.0, 0.0, 0.4],       # belly
+        [-0.5, 0.0, 1.05],     # left upper arm
+        [-0.95, 0.0, 0.7],     # left hand
+        [0.5, 0.0, 1.05],      # right upper arm
+        [0.95, 0.0, 1.4],      # right hand (waving)
+        [-0.25, 0.0, -0.2],    # left thigh
+        [-0.3, 0.0, -0.65],    # left shin
+        [-0.32, -0.18, -0.95],  # left foot
+        [0.25, 0.0, -0.2],     # right thigh
+        [0.3, 0.0, -0.65],     # right shin
+        [0.32, -0.18, -0.95],  # right foot
+        [0.0, -0.33, 1.58],    # nose
+        [-0.17, -0.4, 1.78],   # left eye socket
+        [0.17, -0.4, 1.78],    # right eye socket
     ])
-    radii = np.array([0.62, 0.8, 0.85, 0.5, 0.45, 0.5, 0.45, 0.55, 0.55, 0.55, 0.25])
-    weights = np.array([1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.2])
+    radii = np.array([0.62, 0.75, 0.8, 0.45, 0.42, 0.45, 0.42, 0.5, 0.45, 0.42, 0.5, 0.45,
+                      0.42, 0.24, 0.13, 0.13])
+    weights = np.ones(len(radii))
+    weights[13] = 1.3    # the nose stands out
+    weights[14:] = -1.0  # eye sockets carve
     return MetaballField(centers, radii, weights)
 
 

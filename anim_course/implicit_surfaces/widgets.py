@@ -28,7 +28,7 @@ from .queries import INSIDE, ON, OUTSIDE, classify
 from .scenes import two_balls
 
 __all__ = ["to_pyvista", "mesh_plotter", "kernel_panel", "draw_slice", "slice_panel",
-           "BlitPanel", "MergeExplorer", "merge_animation", "csg_panel", "image_panel"]
+           "slice_explorer", "BlitPanel", "MergeExplorer", "merge_animation", "csg_panel", "image_panel"]
 
 COLOURS = {"wyvill": "#1f77b4", "nishimura": "#2ca02c", "blinn": "#d62728",
            "gaussian": "#9467bd"}
@@ -61,8 +61,9 @@ def mesh_plotter(meshes, titles=None, colors=None, *, window_size=(720, 320),
     titles : list of str, optional
     colors : list of colours, optional
     window_size : (int, int), optional
-    camera : {"xz", "iso", "xy"}, optional
-        View direction (``"xz"`` looks along +y at the x–z plane).
+    camera : {"xz", "iso", "xy"} or camera position, optional
+        View direction (``"xz"`` looks at the x–z plane), or a PyVista camera position
+        ``[eye, focal point, view up]``.
     """
     import pyvista as pv
 
@@ -84,6 +85,10 @@ def mesh_plotter(meshes, titles=None, colors=None, *, window_size=(720, 320),
 
 
 def _set_camera(p, camera):
+    if not isinstance(camera, str):
+        p.camera_position = [tuple(map(float, v)) for v in camera]
+        p.reset_camera_clipping_range()
+        return
     if camera == "xz":
         p.view_xz()
         p.camera.azimuth = 20
@@ -198,6 +203,36 @@ def slice_panel(field, level, *, extent=(-2, 2, -2, 2), n=160, z=0.0, axis="z",
                               samples=samples, title=title)
     panel.refresh()
     return panel
+
+
+def slice_explorer(samples, *, extent=(-2.2, 2.2, -1.6, 1.6), n=120):
+    """Sliders for the threshold ``c``, the distance ``d`` of two balls and the kernel;
+    the slice z = 0 with the contour :math:`F = c` and the ``samples`` classified.
+
+    Returns
+    -------
+    ui.Explorer
+    """
+    from .fields import MetaballField
+    from .kernels import kernel_names
+
+    panel, ax = ui.figure_panel(figsize=(5.4, 3.9), dpi=80)
+    S = np.asarray(samples, dtype=float)
+
+    def update(c, d, kernel):
+        ax.clear()
+        F = MetaballField([[-d / 2, 0, 0], [d / 2, 0, 0]], 1.0, kernel=kernel)
+        counts = draw_slice(ax, F, c, extent=extent, n=n, samples=S,
+                            title=f"slice z = 0: F = c contour ({kernel})")
+        f_mid = float(F(np.zeros((1, 3)))[0])
+        return {**counts, "F(midpoint)": f_mid}
+
+    controls = {
+        "c": ui.slider("threshold c", 0.05, 0.95, 0.05, 0.5),
+        "d": ui.slider("distance d", 0.0, 3.0, 0.1, 1.4),
+        "kernel": ui.dropdown("kernel", kernel_names(), "wyvill"),
+    }
+    return ui.Explorer(update, controls, panel)
 
 
 # --------------------------------------------------------------------------------------
