@@ -28,7 +28,7 @@ from .queries import INSIDE, ON, OUTSIDE, classify
 from .scenes import two_balls
 
 __all__ = ["to_pyvista", "mesh_plotter", "kernel_panel", "draw_slice", "slice_panel",
-           "slice_explorer", "BlitPanel", "MergeExplorer", "merge_animation", "csg_panel", "image_panel"]
+           "slice_explorer", "BlitPanel", "ThreadSafePyVistaPanel", "MergeExplorer", "merge_animation", "csg_panel", "image_panel"]
 
 COLOURS = {"wyvill": "#1f77b4", "nishimura": "#2ca02c", "blinn": "#d62728",
            "gaussian": "#9467bd"}
@@ -98,6 +98,24 @@ def _set_camera(p, camera):
     else:
         p.view_isometric()
     p.reset_camera()
+
+
+class ThreadSafePyVistaPanel(ui.PyVistaPanel):
+    """:class:`ui.PyVistaPanel` whose OpenGL context is released after every picture.
+
+    JupyterLab 4 delivers widget messages to a kernel *subshell* (another thread); an
+    off-screen EGL context that is still current in the main thread then renders
+    garbage from the slider's thread. Making the context current before rendering and
+    releasing it afterwards lets any thread draw.
+    """
+
+    def png(self) -> bytes:
+        rw = self.plotter.ren_win
+        rw.MakeCurrent()
+        try:
+            return super().png()
+        finally:
+            rw.ReleaseCurrent()
 
 
 # --------------------------------------------------------------------------------------
@@ -307,7 +325,7 @@ class MergeExplorer:
         self.R = float(R)
         self.resolution = int(resolution)
         self.d_values = np.linspace(2.6 * R, 0.2 * R, n_frames)
-        self.pv_panel = ui.PyVistaPanel(window_size=window_size)
+        self.pv_panel = ThreadSafePyVistaPanel(window_size=window_size)
         p = self.pv_panel.plotter
         # no multisampling: on a software renderer it costs more than the whole update
         p.ren_win.SetMultiSamples(0)
