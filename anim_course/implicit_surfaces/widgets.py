@@ -27,7 +27,7 @@ from .polygonize import Mesh, mesh_components, polygonize
 from .queries import INSIDE, ON, OUTSIDE, classify
 from .scenes import two_balls
 
-__all__ = ["to_pyvista", "mesh_plotter", "kernel_panel", "draw_slice", "slice_panel",
+__all__ = ["to_pyvista", "mesh_plotter", "MeshPicture", "mesh_picture", "kernel_panel", "draw_slice", "slice_panel",
            "slice_explorer", "BlitPanel", "ThreadSafePyVistaPanel", "MergeExplorer", "merge_animation", "csg_panel", "image_panel"]
 
 COLOURS = {"wyvill": "#1f77b4", "nishimura": "#2ca02c", "blinn": "#d62728",
@@ -82,6 +82,40 @@ def mesh_plotter(meshes, titles=None, colors=None, *, window_size=(720, 320),
     if len(meshes) > 1:
         p.link_views()
     return p
+
+
+class MeshPicture:
+    """A plotter rendered off screen once and shown as a PNG: the same picture in
+    JupyterLab, Voilà, exported pages and tests, with no network (the plotter is closed
+    afterwards). For a freely rotatable view show ``mesh_plotter(...)`` with ``ui.show``.
+    """
+
+    def __init__(self, plotter):
+        rw = plotter.ren_win
+        rw.MakeCurrent()
+        try:
+            plotter.render()
+            img = plotter.screenshot(return_img=True)
+        finally:
+            rw.ReleaseCurrent()
+            plotter.close()
+        import io
+
+        from PIL import Image as PILImage
+
+        buf = io.BytesIO()
+        PILImage.fromarray(img).save(buf, format="png")
+        self._png = buf.getvalue()
+        self.image = img
+
+    def _repr_png_(self) -> bytes:
+        return self._png
+
+
+def mesh_picture(meshes, titles=None, colors=None, *, window_size=(720, 320), camera="xz"):
+    """:func:`mesh_plotter` rendered into a still picture (:class:`MeshPicture`)."""
+    return MeshPicture(mesh_plotter(meshes, titles, colors, window_size=window_size,
+                                    camera=camera))
 
 
 def _set_camera(p, camera):
