@@ -55,3 +55,25 @@ def test_widgets_build_and_update():
     assert W.csg_panel(ball, box).png()[:4] == b"\x89PNG"
     panel = W.slice_panel(ball, 0.0, samples=[[0, 0], [2, 0], [1, 0]])
     assert panel.counts == {"inside": 1, "outside": 1, "on": 1}
+
+
+def test_3d_panel_renders_the_same_picture_from_another_thread():
+    pytest.importorskip("pyvista")
+    import threading
+
+    from anim_course.implicit_surfaces import widgets as W
+
+    m = W.MergeExplorer(resolution=20, n_frames=3)
+    main_png = m.pv_panel.png()
+    t = threading.Thread(target=lambda: m.explorer.set(d=m.explorer.controls["d"].value))
+    t.start()
+    t.join()
+    assert m.explorer.last_error is None
+    from io import BytesIO
+
+    from PIL import Image
+    a = np.asarray(Image.open(BytesIO(main_png)), dtype=float)
+    b = np.asarray(Image.open(BytesIO(m.pv_panel.widget.value)), dtype=float)
+    assert np.abs(a - b).mean() < 1.0          # the same scene, drawn from the other thread
+    mesh = polygonize(two_balls(1.0), 0.5, [(-2, 2), (-1.2, 1.2), (-1.2, 1.2)], 16)
+    assert W.mesh_picture(mesh, ["x"], window_size=(120, 100))._repr_png_()[:4] == b"\x89PNG"
