@@ -1,10 +1,15 @@
 """The panels of notebook 08_implicit (the only module here that imports display code).
 
-* :func:`to_pyvista`, :func:`mesh_plotter` – meshes from :func:`polygonize` in PyVista;
+* :func:`to_pyvista`, :func:`mesh_plotter`, :func:`mesh_picture` – meshes from
+  :func:`polygonize` in PyVista (a still PNG picture: no network, any front end);
+* :class:`ThreadSafePyVistaPanel` – ``ui.PyVistaPanel`` that can be redrawn from the
+  thread JupyterLab uses for widget messages;
+* :class:`BlitPanel` – a figure panel that redraws only its moving artists;
 * :func:`kernel_panel` – Wyvill vs Nishimura vs Blinn vs Gaussian with Wyvill's
   properties marked;
-* :func:`slice_panel`, :func:`draw_slice` – a 2D slice of a field: filled values, the
-  contour :math:`f = c`, sample points classified inside/outside/on;
+* :func:`slice_panel`, :func:`draw_slice`, :func:`slice_explorer` – a 2D slice of a
+  field: filled values, the contour :math:`f = c`, sample points classified
+  inside/outside/on (with sliders for c, d and the kernel);
 * :class:`MergeExplorer` – two metaballs merging: distance and threshold sliders, Play,
   PyVista view, field profile and live diagnostics (components, midpoint value);
 * :func:`merge_animation` – its kernel-free form (``ui.animation_html``);
@@ -27,8 +32,10 @@ from .polygonize import Mesh, mesh_components, polygonize
 from .queries import INSIDE, ON, OUTSIDE, classify
 from .scenes import two_balls
 
-__all__ = ["to_pyvista", "mesh_plotter", "MeshPicture", "mesh_picture", "kernel_panel", "draw_slice", "slice_panel",
-           "slice_explorer", "BlitPanel", "ThreadSafePyVistaPanel", "MergeExplorer", "merge_animation", "csg_panel", "image_panel"]
+__all__ = ["to_pyvista", "mesh_plotter", "MeshPicture", "mesh_picture",
+           "ThreadSafePyVistaPanel", "kernel_panel", "draw_slice", "slice_panel",
+           "slice_explorer", "BlitPanel", "MergeExplorer", "merge_animation", "csg_panel",
+           "image_panel"]
 
 COLOURS = {"wyvill": "#1f77b4", "nishimura": "#2ca02c", "blinn": "#d62728",
            "gaussian": "#9467bd"}
