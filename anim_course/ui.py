@@ -36,6 +36,7 @@ import io
 import importlib
 import os
 import sys
+import threading
 import time
 from typing import Any, Callable, Mapping, Sequence
 
@@ -739,11 +740,13 @@ def animation_html(
 def pyvista_backend() -> str:
     """The PyVista notebook backend for this run.
 
-    ``ANIM_COURSE_PYVISTA_BACKEND`` wins when set. Under the test suite
-    (``ANIM_COURSE_TESTING=1``) and in static export mode it is ``static`` (a PNG,
-    identical from run to run); otherwise ``html`` (the whole scene embedded, rotatable
-    in the browser with no server). ``trame`` (served from the running kernel) can be
-    chosen with the environment variable for a live JupyterLab.
+    ``ANIM_COURSE_PYVISTA_BACKEND`` wins when set. By default it is ``static`` (a PNG,
+    the same from run to run, and nothing fetched from the network). In static export
+    mode (the course website) it is ``html``: :func:`show` then embeds the whole scene
+    as a self-contained vtk.js page, rotatable in the browser with no kernel. For free
+    rotation in a live JupyterLab set ``ANIM_COURSE_PYVISTA_BACKEND=trame`` (served
+    from the running kernel); PyVista's own live ``html`` widget is avoided because it
+    downloads a viewer from the network.
 
     Examples
     --------
@@ -753,9 +756,12 @@ def pyvista_backend() -> str:
     choice = os.environ.get("ANIM_COURSE_PYVISTA_BACKEND")
     if choice:
         return choice
-    if os.environ.get("ANIM_COURSE_TESTING") or is_static():
-        return "static"
-    return "html"
+    if is_static():
+        return "html"
+    return "static"
+
+
+_RENDER_LOCK = threading.Lock()
 
 
 class PyVistaPanel:
@@ -770,24 +776,36 @@ class PyVistaPanel:
     ----------
     window_size : tuple of int, optional
         Pixel size of the rendering.
+    multi_samples : int, optional
+        Anti-aliasing samples; 0 (the default) is several times faster on the software
+        renderer of a server without a GPU.
+
+    Notes
+    -----
+    JupyterLab 4 may deliver widget messages on another thread than the one that made
+    the OpenGL context. Every picture is therefore rendered under a lock with the
+    context made current first and released after, so any thread can draw.
     """
 
-    def __init__(self, window_size=(480, 360), **plotter_kw) -> None:
+    def __init__(self, window_size=(480, 360), multi_samples: int = 0, **plotter_kw) -> None:
         import pyvista as pv
 
         self.plotter = pv.Plotter(off_screen=True, window_size=list(window_size), **plotter_kw)
+        self.plotter.ren_win.SetMultiSamples(int(multi_samples))
         self.widget = widgets.Image(format="png")
         self.render_ms = 0.0
 
     def png(self) -> bytes:
         """Render and return the current picture as PNG bytes."""
-        from PIL import Image as PILImage
-
-        self.plotter.render()
-        img = self.plotter.screenshot(return_img=True)
-        buf = io.BytesIO()
-        PILImage.fromarray(img).save(buf, format="png")
-        return buf.getvalue()
+        with _RENDER_LOCK:
+            rw = self.plotter.ren_win
+            rw.MakeCurrent()
+            try:
+                self.plotter.render()
+                img = self.plotter.screenshot(return_img=True)
+            finally:
+                rw.ReleaseCurrent()
+        return _encode_rgba(img)
 
     def refresh(self) -> None:
         t0 = time.perf_counter()

@@ -2,9 +2,6 @@
 
 * :func:`to_pyvista`, :func:`mesh_plotter`, :func:`mesh_picture` – meshes from
   :func:`polygonize` in PyVista (a still PNG picture: no network, any front end);
-* :class:`ThreadSafePyVistaPanel` – ``ui.PyVistaPanel`` that can be redrawn from the
-  thread JupyterLab uses for widget messages;
-* :class:`BlitPanel` – a figure panel that redraws only its moving artists;
 * :func:`kernel_panel` – Wyvill vs Nishimura vs Blinn vs Gaussian with Wyvill's
   properties marked;
 * :func:`slice_panel`, :func:`draw_slice`, :func:`slice_explorer` – a 2D slice of a
@@ -33,8 +30,8 @@ from .queries import INSIDE, ON, OUTSIDE, classify
 from .scenes import two_balls
 
 __all__ = ["to_pyvista", "mesh_plotter", "MeshPicture", "mesh_picture",
-           "ThreadSafePyVistaPanel", "kernel_panel", "draw_slice", "slice_panel",
-           "slice_explorer", "BlitPanel", "MergeExplorer", "merge_animation", "csg_panel",
+           "kernel_panel", "draw_slice", "slice_panel",
+           "slice_explorer", "MergeExplorer", "merge_animation", "csg_panel",
            "image_panel"]
 
 COLOURS = {"wyvill": "#1f77b4", "nishimura": "#2ca02c", "blinn": "#d62728",
@@ -139,24 +136,6 @@ def _set_camera(p, camera):
     else:
         p.view_isometric()
     p.reset_camera()
-
-
-class ThreadSafePyVistaPanel(ui.PyVistaPanel):
-    """:class:`ui.PyVistaPanel` whose OpenGL context is released after every picture.
-
-    JupyterLab 4 delivers widget messages to a kernel *subshell* (another thread); an
-    off-screen EGL context that is still current in the main thread then renders
-    garbage from the slider's thread. Making the context current before rendering and
-    releasing it afterwards lets any thread draw.
-    """
-
-    def png(self) -> bytes:
-        rw = self.plotter.ren_win
-        rw.MakeCurrent()
-        try:
-            return super().png()
-        finally:
-            rw.ReleaseCurrent()
 
 
 # --------------------------------------------------------------------------------------
@@ -299,48 +278,6 @@ def slice_explorer(samples, *, extent=(-2.2, 2.2, -1.6, 1.6), n=120):
 # --------------------------------------------------------------------------------------
 
 
-class BlitPanel(ui.FigurePanel):
-    """A :class:`ui.FigurePanel` that redraws only its moving artists (blitting).
-
-    The axes, ticks, grid and legend are drawn once and kept as a background; each
-    refresh restores it and draws the ``moving`` artists on top. Redrawing a whole
-    figure costs more than a 64³ metaball update, so slider panels use this.
-    """
-
-    def __init__(self, fig, moving, *, dpi=72):
-        super().__init__(fig, dpi=dpi)
-        self.moving = list(moving)
-        for a in self.moving:
-            a.set_animated(True)
-        self._background = None
-
-    def png(self) -> bytes:
-        import io
-
-        from PIL import Image as PILImage
-
-        fig = self.fig
-        if fig.dpi != self.dpi:
-            fig.set_dpi(self.dpi)
-            self._background = None
-        canvas = fig.canvas
-        if self._background is None:
-            canvas.draw()
-            self._background = canvas.copy_from_bbox(fig.bbox)
-        else:
-            canvas.restore_region(self._background)
-        for a in self.moving:
-            a.axes.draw_artist(a)
-        buf = io.BytesIO()
-        PILImage.fromarray(np.asarray(canvas.buffer_rgba())[..., :3]).save(buf, format="png")
-        return buf.getvalue()
-
-    def refresh(self) -> None:
-        t0 = time.perf_counter()
-        self.widget.value = self.png()
-        self.render_ms = 1e3 * (time.perf_counter() - t0)
-
-
 class MergeExplorer:
     """Two Wyvill balls merging as they approach (distance ``d``, threshold ``c``).
 
@@ -366,10 +303,8 @@ class MergeExplorer:
         self.R = float(R)
         self.resolution = int(resolution)
         self.d_values = np.linspace(2.6 * R, 0.2 * R, n_frames)
-        self.pv_panel = ThreadSafePyVistaPanel(window_size=window_size)
+        self.pv_panel = ui.PyVistaPanel(window_size=window_size)  # no anti-aliasing: fast
         p = self.pv_panel.plotter
-        # no multisampling: on a software renderer it costs more than the whole update
-        p.ren_win.SetMultiSamples(0)
         self.poly = pv.PolyData()
         p.add_mesh(self.poly, color="#e6a04a", smooth_shading=True, specular=0.3, name="blob")
         p.add_axes()
@@ -386,9 +321,8 @@ class MergeExplorer:
         self.ax.set(xlim=(x[0], x[-1]), ylim=(-0.05, 2.1), xlabel="x",
                     title="field on the line through the centres")
         self.ax.legend(fontsize=8, loc="upper right")
-        fig_panel.fig.canvas.draw()  # settle the constrained layout once, then freeze it
-        fig_panel.fig.set_layout_engine("none")
-        self.fig_panel = BlitPanel(fig_panel.fig, [self.line, self.cline, self.mid], dpi=72)
+        fig_panel.set_animated(self.line, self.cline, self.mid)  # blit the moving lines
+        self.fig_panel = fig_panel
         controls = {
             "d": ui.slider("distance d", 0.2 * R, 2.6 * R, 0.05 * R, d, continuous=False),
             "c": ui.slider("threshold c", 0.05, 0.95, 0.05, c, continuous=False),
