@@ -1,0 +1,358 @@
+"""Baraff–Witkin large-step implicit Euler for the cloth (大步长隐式方法).
+
+Lecture 14. Implicit Euler evaluates the force at the end of the step,
+
+    Δv = v^{t+h} − v^t = h M⁻¹ f^{t+h},        Δx = x^{t+h} − x^t = h v^{t+h}      (公式1)
+
+and linearises it with a first-order Taylor expansion,
+
+    f^{t+h} ≈ f^t + ∂f/∂x Δx + ∂f/∂v Δv,     Δx = h (v^t + Δv),
+
+which, multiplied by M, gives one sparse linear system per step:
+
+    (M − h² ∂f/∂x − h ∂f/∂v) Δv = h f^t + h² (∂f/∂x) v^t.
+
+M is block diagonal (3×3 blocks m_i I); both Jacobians are sparse with symmetric 3×3
+blocks, non-zero on the diagonal and where two particles share a spring; so the system
+matrix is sparse, symmetric and (with the compressed springs' transverse term dropped)
+positive definite, and it is solved by conjugate gradients (共轭梯度法).
+
+Pinned particles are handled as in Baraff and Witkin's modified preconditioned conjugate
+gradient: their velocity change is prescribed (Δv_i = z_i = −v_i, so they stay put) and a
+filter zeroes the constrained components of every residual and search direction, which
+solves the system exactly on the free particles.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+
+from .._checks import check_choice, check_int, check_positive
+from .collision import collide
+from .explicit import BLOWUP_SPEED, BLOWUP_STRAIN, StepInfo, _finish, limit_strain
+from .forces import _check_state, _geometry, _incidence, _pattern
+from .model import Cloth
+
+__all__ = ["implicit_system", "modified_pcg", "step_implicit"]
+
+
+def _workspace(cloth: Cloth) -> dict:
+    """Buffers and the BSR matrix of one cloth, built once; each step refills the data."""
+    ws = cloth._cache.get("implicit_ws")
+    if ws is None:
+        pat = _pattern(cloth)
+        n, e = cloth.n_particles, cloth.n_springs
+        data = np.zeros((pat["n_blocks"], 3, 3))
+        A = sp.bsr_matrix((data, pat["indices"], pat["indptr"]), shape=(3 * n, 3 * n))
+        ws = {
+            "A": A,
+            "stack": np.zeros((n + 2 * e, 9)),       # [diagonal blocks; (i, j); (j, i)]
+            "free3": np.repeat(cloth.free.astype(float), 3),
+        }
+        cloth._cache["implicit_ws"] = ws
+    return ws
+
+
+def _system_parts(cloth: Cloth, x, v, h, definite):
+    """Fill the blocks of A = M − h²∂f/∂x − h∂f/∂v (in the workspace) and return b (3N,).
+
+    Per spring, with u the unit direction and c = 1 − l⁰/l (clamped at 0 if
+    ``definite``): K = ∂f_i/∂x_j = k c I + k (1 − c) u uᵀ and D = ∂f_i/∂v_j = k_d u uᵀ,
+    so the off-diagonal block of A is −(h²K + hD) = −(α I + β u uᵀ) with α = h² k c and
+    β = h² k (1 − c) + h k_d. The six distinct entries are computed as flat arrays.
+    Returns the workspace (with ``A`` filled and ``diag`` its diagonal blocks) and b.
+    """
+    ws = _workspace(cloth)
+    signed, unsigned = _incidence(cloth)
+    n, e = cloth.n_particles, cloth.n_springs
+    i, j = cloth.springs[:, 0], cloth.springs[:, 1]
+    d, length, u = _geometry(cloth, x)
+    safe = np.where(length > 0, length, np.inf)
+    c = 1.0 - cloth.rest_lengths / safe                   # transverse factor 1 − l⁰/l
+    if definite:
+        np.maximum(c, 0.0, out=c)
+    kc = cloth.k * c
+    alpha = (h * h) * kc
+    beta = (h * h) * (cloth.k - kc) + h * cloth.damping
+    u0, u1, u2 = u[:, 0], u[:, 1], u[:, 2]
+    stack = ws["stack"]
+    off = stack[n:n + e]                                   # −(α I + β u uᵀ), row-major 3×3
+    off[:, 0] = -(alpha + beta * u0 * u0)
+    off[:, 4] = -(alpha + beta * u1 * u1)
+    off[:, 8] = -(alpha + beta * u2 * u2)
+    off[:, 1] = -beta * u0 * u1
+    off[:, 2] = -beta * u0 * u2
+    off[:, 5] = -beta * u1 * u2
+    off[:, 3] = off[:, 1]
+    off[:, 6] = off[:, 2]
+    off[:, 7] = off[:, 5]
+    stack[n + e:] = off                                    # (j, i) block: the same (symmetric)
+    # diagonal blocks: (m_i + h c) I + Σ_springs (h²K + hD)
+    diag = stack[:n]
+    diag[:] = unsigned @ off
+    np.negative(diag, out=diag)
+    diag[:, ::4] += (cloth.mass + h * cloth.drag)[:, None]
+    np.take(stack, _pattern(cloth)["order"], axis=0, out=ws["A"].data.reshape(-1, 9))
+    ws["diag"] = diag
+    # b = h f^t + h² (∂f/∂x) v^t, with (∂f/∂x v)_i = Σ K (v_j − v_i): one sum per particle
+    dvel = v[j] - v[i]
+    s = np.einsum("ea,ea->e", dvel, u)
+    coef_u = cloth.k * (length - cloth.rest_lengths) + cloth.damping * s \
+        + h * (cloth.k - kc) * s
+    w = coef_u[:, None] * u + (h * kc)[:, None] * dvel
+    f_plus = signed @ w
+    f_plus += cloth.mass[:, None] * cloth.gravity
+    if cloth.drag:
+        f_plus -= cloth.drag * v
+    f_plus *= h
+    return ws, f_plus.ravel()
+
+
+def _block_jacobi(diag):
+    """Inverses of the symmetric 3×3 diagonal blocks (N, 9), by cofactors (flat arrays)."""
+    a, b, c, d, e, f = (diag[:, 0], diag[:, 1], diag[:, 2], diag[:, 4], diag[:, 5],
+                        diag[:, 8])
+    # [[a b c] [b d e] [c e f]]
+    A0 = d * f - e * e
+    A1 = c * e - b * f
+    A2 = b * e - c * d
+    det = a * A0 + b * A1 + c * A2
+    inv = np.empty_like(diag)
+    r = 1.0 / det
+    inv[:, 0] = A0 * r
+    inv[:, 1] = inv[:, 3] = A1 * r
+    inv[:, 2] = inv[:, 6] = A2 * r
+    inv[:, 4] = (a * f - c * c) * r
+    inv[:, 5] = inv[:, 7] = (b * c - a * e) * r
+    inv[:, 8] = (a * d - b * b) * r
+    return inv
+
+
+def implicit_system(cloth: Cloth, x, v, h, *, definite=True):
+    """The large-step linear system A Δv = b of one implicit step.
+
+    A = M − h² ∂f/∂x − h ∂f/∂v  (scipy.sparse BSR, 3×3 blocks) and
+    b = h f^t + h² (∂f/∂x) v^t.
+
+    Parameters
+    ----------
+    cloth : Cloth
+    x, v : array_like, shape (N, 3)
+    h : float
+        Time step (> 0).
+    definite : bool, optional
+        Drop the transverse stiffness of compressed springs (keeps A positive definite).
+
+    Returns
+    -------
+    A : scipy.sparse.bsr_matrix, shape (3N, 3N)
+    b : ndarray, shape (3N,)
+
+    Examples
+    --------
+    >>> from anim_course.cloth import grid
+    >>> c = grid(3, 3)
+    >>> A, b = implicit_system(c, c.x0, np.zeros_like(c.x0), 0.01)
+    >>> A.shape, bool(abs(A - A.T).max() < 1e-12), round(float(b[2]), 6)
+    ((27, 27), True, -0.0981)
+    """
+    h = check_positive(h, "h")
+    x = _check_state(cloth, x)
+    v = _check_state(cloth, v, "v")
+    ws, b = _system_parts(cloth, x, v, h, definite)
+    return ws["A"].copy(), b
+
+
+def _dot(a, b):
+    """Dot product without BLAS (avoids thread start-up on small vectors)."""
+    return float(np.einsum("i,i->", a, b))
+
+
+def modified_pcg(A, b, z=None, free=None, *, preconditioner=None, tol=1e-4, maxiter=None):
+    """Baraff–Witkin modified preconditioned conjugate gradients with constraint filtering.
+
+    Solves A Δv = b on the free degrees of freedom, with Δv fixed to ``z`` on the
+    constrained ones: every residual and search direction is filtered (its constrained
+    components are zeroed), as in Baraff and Witkin's ``filter`` with S_i = 0.
+
+    Parameters
+    ----------
+    A : sparse matrix or LinearOperator, shape (n, n)
+        Symmetric positive definite (on the free subspace).
+    b : ndarray, shape (n,)
+    z : ndarray, shape (n,), optional
+        Prescribed values on the constrained entries (default 0).
+    free : ndarray of bool or float, shape (n,), optional
+        1/True for free entries, 0/False for constrained ones (default all free).
+    preconditioner : callable, optional
+        ``P⁻¹ r``: applies an approximate inverse of A (e.g. block Jacobi).
+    tol : float, optional
+        Stop when rᵀP⁻¹r ≤ tol² · bᵀP⁻¹b (filtered b), i.e. a relative residual of
+        about ``tol``.
+    maxiter : int, optional
+        Maximum iterations (default n).
+
+    Returns
+    -------
+    dv : ndarray, shape (n,)
+    iterations : int
+    residual : float
+        |filter(b − A Δv)| / |filter(b)|.
+    status : str
+        ``"ok"``, ``"maxiter"`` or ``"not positive definite"``.
+
+    References
+    ----------
+    D. Baraff and A. Witkin, "Large steps in cloth simulation", SIGGRAPH 1998, 43–54
+    (section 5.3, the modified conjugate gradient method).
+
+    Examples
+    --------
+    >>> A = np.array([[4.0, 1.0, 0.0], [1.0, 3.0, 1.0], [0.0, 1.0, 2.0]])
+    >>> dv, it, res, status = modified_pcg(A, np.array([1.0, 2.0, 3.0]), tol=1e-12)
+    >>> bool(np.allclose(A @ dv, [1, 2, 3])), status
+    (True, 'ok')
+    >>> dv, *_ = modified_pcg(A, np.array([1.0, 2.0, 3.0]), z=np.array([0, 0, 5.0]),
+    ...                       free=np.array([1.0, 1.0, 0.0]), tol=1e-12)
+    >>> float(dv[2]), bool(np.allclose((A @ dv)[:2], [1, 2]))
+    (5.0, True)
+    """
+    b = np.asarray(b, dtype=float)
+    n = b.shape[0]
+    dot = _dot
+    S = np.ones(n) if free is None else np.asarray(free, dtype=float)
+    dv = np.zeros(n) if z is None else np.array(z, dtype=float)
+    dv *= 1.0 - S                                          # Δv = z on constrained entries
+    precond = (lambda r: r.copy()) if preconditioner is None else preconditioner
+    maxiter = n if maxiter is None else maxiter
+    bf = S * b                                             # filter(b)
+    bnorm = np.sqrt(dot(bf, bf))
+    r = S * (b - A @ dv)                                   # r = filter(b − AΔv)
+    if bnorm == 0.0:
+        rn = np.sqrt(dot(r, r))
+        if rn == 0.0:
+            return dv, 0, 0.0, "ok"
+        bnorm = rn
+    delta0 = dot(bf, precond(bf)) or dot(r, precond(r))
+    c = S * precond(r)                                     # c = filter(P⁻¹ r)
+    delta_new = dot(r, c)
+    it = 0
+    status = "ok"
+    while delta_new > tol * tol * delta0:                  # loop over CG iterations
+        if it >= maxiter:
+            status = "maxiter"
+            break
+        q = A @ c
+        q *= S                                             # q = filter(A c)
+        cq = dot(c, q)
+        if cq <= 0.0:
+            status = "not positive definite"
+            break
+        alpha = delta_new / cq
+        dv += alpha * c
+        r -= alpha * q
+        s = precond(r)                                     # s = P⁻¹ r
+        delta_old, delta_new = delta_new, dot(r, s)
+        s += (delta_new / delta_old) * c
+        s *= S
+        c = s                                              # c = filter(s + β c)
+        it += 1
+    return dv, it, float(np.sqrt(dot(r, r)) / bnorm), status
+
+
+def step_implicit(cloth: Cloth, x, v, h, tol=1e-3, maxiter=500, *, preconditioner="block",
+                  definite=True, strain_limit=None, colliders=(), limit_iter=200,
+                  blowup_strain=BLOWUP_STRAIN, blowup_speed=BLOWUP_SPEED):
+    """One Baraff–Witkin implicit step: solve (M − h²∂f/∂x − h∂f/∂v)Δv = h f + h²(∂f/∂x)v.
+
+    Then v^{t+h} = v^t + Δv and x^{t+h} = x^t + h v^{t+h} (notes' 公式1); pinned particles
+    are constrained in the solver (Δv = −v there), so they never move.
+
+    Parameters
+    ----------
+    cloth : Cloth
+    x, v : array_like, shape (N, 3)
+        State at time t.
+    h : float
+        Time step (> 0).
+    tol : float, optional
+        Relative (preconditioned) residual at which CG stops.
+    maxiter : int, optional
+        Maximum CG iterations.
+    preconditioner : {"block", "diagonal", "none"}, optional
+        Block Jacobi (inverse 3×3 diagonal blocks), Jacobi, or none.
+    definite : bool, optional
+        Drop the transverse stiffness of compressed springs (keeps the matrix positive
+        definite under buckling; see :func:`~anim_course.cloth.forces.spring_jacobian_blocks`).
+    strain_limit : float, optional
+        τc of Provot's limiter applied after the step (None: off).
+    colliders : sequence of Plane or Sphere, optional
+    limit_iter, blowup_strain, blowup_speed : optional
+        As in :func:`~anim_course.cloth.explicit.step_explicit`.
+
+    Returns
+    -------
+    x, v : ndarray, shape (N, 3)
+        State at t + h (the state at t if the step blew up).
+    info : StepInfo
+        With ``cg_iterations``, ``residual``, ``status`` ("ok", "cg not converged",
+        "unstable"), ``max_strain``, ``energy``.
+
+    Raises
+    ------
+    ValueError
+        If h <= 0, tol <= 0 or the arrays have the wrong shape.
+
+    References
+    ----------
+    D. Baraff and A. Witkin, "Large steps in cloth simulation", SIGGRAPH 1998, 43–54.
+
+    Examples
+    --------
+    >>> from anim_course.cloth import grid
+    >>> c = grid(5, 5, pinned="top corners")
+    >>> x, v, info = step_implicit(c, c.x0, np.zeros_like(c.x0), 1 / 30)
+    >>> info.status, info.cg_iterations > 0, bool(np.all(x[c.pinned] == c.x0[c.pinned]))
+    ('ok', True, True)
+    """
+    h = check_positive(h, "h")
+    tol = check_positive(tol, "tol")
+    maxiter = check_int(maxiter, "maxiter", low=1)
+    check_choice(preconditioner, "preconditioner", ["block", "diagonal", "none"])
+    x = _check_state(cloth, x)
+    v = _check_state(cloth, v, "v")
+    n = cloth.n_particles
+    ws, b = _system_parts(cloth, x, v, h, definite)
+    A, free3 = ws["A"], ws["free3"]
+    if preconditioner == "block":
+        inv = _block_jacobi(ws["diag"]).reshape(n, 3, 3)
+        P = sp.bsr_matrix((inv, np.arange(n), np.arange(n + 1)), shape=(3 * n, 3 * n))
+
+        def precond(r):
+            return P @ r
+    elif preconditioner == "diagonal":
+        dinv = 1.0 / ws["diag"][:, ::4].ravel()
+
+        def precond(r):
+            return dinv * r
+    else:
+        precond = None
+    z = np.zeros(3 * n)
+    z.reshape(n, 3)[cloth.pinned] = -v[cloth.pinned]       # pinned: v^{t+h} = 0
+    dv, it, res, status = modified_pcg(A, b, z, free3, preconditioner=precond, tol=tol,
+                                       maxiter=maxiter)
+    info = StepInfo(cg_iterations=it, residual=res)
+    if status != "ok":
+        info.status = "cg not converged"
+        info.message = f"conjugate gradients stopped ({status}) at residual {res:.2g}"
+    # 公式1: v^{t+h} = v^t + Δv,  x^{t+h} = x^t + h v^{t+h}
+    v_new = v + dv.reshape(n, 3)
+    x_new = x + h * v_new
+    if strain_limit is not None and np.all(np.isfinite(x_new)):
+        x_lim, info.limit_iterations, ok = limit_strain(cloth, x_new, strain_limit,
+                                                        max_iter=limit_iter, out=x_new)
+        v_new = (x_lim - x) / h
+    if colliders:
+        info.contacts = collide(x_new, v_new, colliders, free=cloth.free)
+    return _finish(cloth, x, v, x_new, v_new, info, blowup_strain, blowup_speed)
