@@ -20,7 +20,7 @@ __all__ = ["Plane", "Sphere", "collide"]
 
 @dataclass(frozen=True)
 class Plane:
-    """The half-space n·(x − p) ≥ 0 is free; default: the ground z ≥ ``height``.
+    """The half-space n·x ≥ ``height`` is free; default: the ground z ≥ ``height``.
 
     Examples
     --------
@@ -31,6 +31,7 @@ class Plane:
     height: float = 0.0
     normal: tuple = (0.0, 0.0, 1.0)
     friction: float = 0.3
+    thickness: float = 1e-3
 
     def __post_init__(self):
         check_scalar(self.height, "height")
@@ -38,6 +39,7 @@ class Plane:
         if np.linalg.norm(nrm) == 0:
             raise ValueError("`normal` must be a non-zero vector")
         check_scalar(self.friction, "friction", low=0.0, high=1.0)
+        check_scalar(self.thickness, "thickness", low=0.0)
 
     def _n(self):
         n = np.asarray(self.normal, float)
@@ -66,11 +68,13 @@ class Sphere:
     center: tuple = (0.0, 0.0, 0.0)
     radius: float = 0.5
     friction: float = 0.3
+    thickness: float = 1e-3
 
     def __post_init__(self):
         as_array(self.center, "center", shape=(3,))
         check_scalar(self.radius, "radius", low=0.0, low_inclusive=False)
         check_scalar(self.friction, "friction", low=0.0, high=1.0)
+        check_scalar(self.thickness, "thickness", low=0.0)
 
     def distance(self, x):
         x = np.asarray(x, float)
@@ -86,7 +90,7 @@ class Sphere:
         return out
 
 
-def collide(x, v, colliders, *, free=None, thickness=1e-3):
+def collide(x, v, colliders, *, free=None, thickness=None):
     """Project particles out of the obstacles and fix their velocities (in place).
 
     Parameters
@@ -97,7 +101,9 @@ def collide(x, v, colliders, *, free=None, thickness=1e-3):
     free : ndarray of bool (N,), optional
         Only these particles are moved (pinned particles stay).
     thickness : float, optional
-        The cloth is kept this far outside each obstacle.
+        The cloth is kept this far outside each obstacle (default: each obstacle's own
+        ``thickness``; make it about the sag of a cloth triangle over a curved obstacle
+        so that triangles do not cut into it between particles).
 
     Returns
     -------
@@ -112,7 +118,7 @@ def collide(x, v, colliders, *, free=None, thickness=1e-3):
     """
     contacts = 0
     for obj in colliders:                      # loop over obstacles, not particles
-        phi = obj.distance(x) - thickness
+        phi = obj.distance(x) - (obj.thickness if thickness is None else thickness)
         hit = phi < 0
         if free is not None:
             hit &= free

@@ -1,0 +1,455 @@
+"""Figures and interactive panels of the cloth notebook (07_cloth).
+
+* :func:`draw_springs` – Provot's net with each spring kind drawn;
+* :func:`plot_strain_history` – max strain over time (super-elasticity, Provot's fix);
+* :func:`plot_stability_map` – stable/unstable over (h, k) for each method;
+* :class:`ClothComparison` – explicit vs implicit side by side (sliders h, k, damping;
+  Run, then Play), 3D with PyVista or a matplotlib fallback, per-panel diagnostics;
+* :func:`cloth_animation` – the kernel-free animation of one or more runs;
+* :func:`pyvista_scene` – one frame (plus obstacles) as a PyVista plotter.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+from .. import ui
+from .collision import Plane, Sphere
+from .model import BEND, KIND_NAMES, SHEAR, STRUCTURAL, grid
+from .simulate import simulate
+
+__all__ = [
+    "KIND_COLORS",
+    "draw_springs",
+    "plot_strain_history",
+    "plot_energy",
+    "plot_stability_map",
+    "cloth_animation",
+    "pyvista_scene",
+    "ClothComparison",
+]
+
+#: Colours of the spring kinds (structural, shear, bend).
+KIND_COLORS = ("#1f77b4", "#2ca02c", "#d62728")
+
+
+def _figure(figsize, **kw):
+    import matplotlib
+
+    with matplotlib.rc_context(ui.STYLE):
+        fig = Figure(figsize=figsize, layout="constrained")
+        FigureCanvasAgg(fig)
+        axes = fig.subplots(**kw) if kw else fig.subplots()
+    return fig, axes
+
+
+def draw_springs(m=5, n=5):
+    """Provot's m × n net seen from above, one panel per spring kind and all together.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from matplotlib.collections import LineCollection
+
+    c = grid(m, n, size=(m - 1, n - 1))
+    xy = np.stack([c.x0[:, 0], c.x0[:, 1]], axis=1)
+    fig, axes = _figure((12, 3.4), ncols=4)
+    titles = ["structural\n[i,j]–[i+1,j], [i,j]–[i,j+1]",
+              "shear\n[i,j]–[i+1,j+1], [i+1,j]–[i,j+1]",
+              "bend\n[i,j]–[i+2,j], [i,j]–[i,j+2]", "all three"]
+    for a, ax in enumerate(axes):
+        kinds = [a] if a < 3 else [STRUCTURAL, SHEAR, BEND]
+        for kind in kinds:
+            sel = c.springs[c.kinds == kind]
+            segs = xy[sel]
+            if kind == BEND:                      # bend springs skip a particle: bow them
+                mid = segs.mean(axis=1)
+                d = segs[:, 1] - segs[:, 0]
+                # alternate the bow's side so overlapping bend springs stay apart
+                first = sel[:, 0]
+                par = np.where(np.abs(d[:, 0]) > np.abs(d[:, 1]), first % n, first // n) % 2
+                sign = np.where(par == 0, 1.0, -1.0)[:, None]
+                nrm = np.stack([-d[:, 1], d[:, 0]], axis=1) * 0.1 * sign
+                t = np.linspace(0, 1, 12)[None, :, None]
+                curve = (1 - t) ** 2 * segs[:, :1] + 2 * t * (1 - t) * (mid + nrm)[:, None] \
+                    + t ** 2 * segs[:, 1:]
+                segs = curve
+            ax.add_collection(LineCollection(segs, colors=KIND_COLORS[kind],
+                                             linewidths=1.6 if a < 3 else 1.0,
+                                             label=KIND_NAMES[kind]))
+        ax.plot(xy[:, 0], xy[:, 1], "o", color="k", ms=4, zorder=3)
+        ax.set_title(titles[a], fontsize=9)
+        ax.set_aspect("equal")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        ax.margins(0.12)
+        if a == 0:
+            for (i, j) in [(0, 0), (1, 0), (0, 1)]:
+                p = xy[c.index(i, j)]
+                ax.annotate(f"[{i},{j}]", p, textcoords="offset points", xytext=(4, 4),
+                            fontsize=8)
+    axes[3].legend(loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=3, fontsize=8,
+                   frameon=False)
+    return fig
+
+
+def plot_strain_history(runs, limit=None, ax=None):
+    """Max strain max |x_j − x_i| / l⁰ against time for labelled runs.
+
+    Parameters
+    ----------
+    runs : dict of str to Simulation
+    limit : float, optional
+        Draw the line 1 + τc.
+    """
+    if ax is None:
+        fig, ax = _figure((7, 3.2))
+    else:
+        fig = ax.figure
+    for label, run in runs.items():
+        t = np.arange(run.max_strain.size) * run.h
+        ax.plot(t, run.max_strain, label=label)
+        if not run.stable:
+            ax.plot(t[-1], run.max_strain[-1], "x", color="crimson", ms=9)
+    ax.axhline(1.0, color="0.5", lw=0.8)
+    if limit is not None:
+        ax.axhline(1 + limit, color="k", ls="--", lw=1, label=f"1 + τc = {1 + limit:g}")
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("max strain |x_j − x_i| / l⁰")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def plot_energy(runs, ax=None):
+    """Total energy against time for labelled runs."""
+    if ax is None:
+        fig, ax = _figure((7, 3.2))
+    else:
+        fig = ax.figure
+    for label, run in runs.items():
+        ax.plot(np.arange(run.energy.size) * run.h, run.energy, label=label)
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("energy E (J)")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def plot_stability_map(maps):
+    """Stable (green) / unstable (red, with the step that blew up) over (h, k).
+
+    Parameters
+    ----------
+    maps : dict of str to dict
+        Results of :func:`~anim_course.cloth.simulate.stability_map` by method label.
+    """
+    from matplotlib.colors import ListedColormap
+
+    fig, axes = _figure((4.2 * len(maps), 3.6), ncols=len(maps))
+    axes = np.atleast_1d(axes)
+    cmap = ListedColormap(["#e8a39b", "#9fd39a"])
+    for ax, (label, res) in zip(axes, maps.items()):
+        hs, ks = res["hs"], res["ks"]
+        ax.imshow(res["stable"].astype(float), origin="lower", cmap=cmap, vmin=0, vmax=1,
+                  aspect="auto")
+        for a in range(ks.size):
+            for b in range(hs.size):
+                txt = "✓" if res["stable"][a, b] else f"✗{res['unstable_step'][a, b]}"
+                ax.text(b, a, txt, ha="center", va="center", fontsize=8)
+        ax.set_xticks(range(hs.size), [f"{h:.2g}" for h in hs], rotation=45, fontsize=8)
+        ax.set_yticks(range(ks.size), [f"{k:.0e}" for k in ks], fontsize=8)
+        ax.set_xlabel("step h (s)")
+        ax.set_ylabel("stiffness k (N/m)")
+        ax.set_title(label)
+        ax.grid(False)
+    return fig
+
+
+def _quads(cloth):
+    m, n = cloth.shape
+    idx = np.arange(m * n).reshape(m, n)
+    return np.stack([idx[:-1, :-1].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel(),
+                     idx[:-1, 1:].ravel()], axis=1)
+
+
+class _MplCloth:
+    """A cloth drawn on a matplotlib 3D axes, updated in place."""
+
+    def __init__(self, ax, cloth, x, color="#4c8bd6", colliders=(), limits=None):
+        from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+        self.cloth = cloth
+        self.quads = _quads(cloth) if cloth.shape else cloth.faces
+        self.poly = Poly3DCollection(x[self.quads], facecolor=color, edgecolor="k",
+                                     linewidths=0.2, alpha=0.9)
+        ax.add_collection3d(self.poly)
+        self.pins = ax.plot(*x[cloth.pinned].T, "o", color="crimson", ms=4)[0]
+        for obj in colliders:
+            if isinstance(obj, Sphere):
+                u, w = np.mgrid[0:2 * np.pi:24j, 0:np.pi:12j]
+                cx, cy, cz = obj.center
+                ax.plot_surface(cx + obj.radius * np.cos(u) * np.sin(w),
+                                cy + obj.radius * np.sin(u) * np.sin(w),
+                                cz + obj.radius * np.cos(w), color="0.7", alpha=0.6,
+                                linewidth=0)
+        lo, hi = limits if limits is not None else (x.min(axis=0) - 0.2, x.max(axis=0) + 0.2)
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        ax.set_zlim(lo[2], hi[2])
+        ax.set_box_aspect(hi - lo)
+        ax.view_init(elev=15, azim=-60)
+        ax.set_xticks([])
+        ax.set_yticks([])
+        ax.set_zticks([])
+
+    def update(self, x):
+        self.poly.set_verts(x[self.quads])
+        p = x[self.cloth.pinned]
+        self.pins.set_data_3d(p[:, 0], p[:, 1], p[:, 2])
+
+
+def _limits(frames_list, pad=0.15):
+    allx = np.concatenate([f.reshape(-1, 3) for f in frames_list])
+    lo, hi = allx.min(axis=0) - pad, allx.max(axis=0) + pad
+    return lo, hi
+
+
+def cloth_animation(cloth, runs, titles=None, colliders=(), max_frames=40, interval=60,
+                    dpi=60):
+    """Kernel-free animation (JavaScript HTML) of one or more runs side by side.
+
+    Parameters
+    ----------
+    cloth : Cloth
+    runs : sequence of Simulation
+    titles : sequence of str, optional
+    colliders : sequence of Plane or Sphere, optional
+    max_frames : int, optional
+        Frames embedded (≤ 60).
+    """
+    runs = list(runs)
+    titles = titles or [r.method for r in runs]
+    fig = Figure(figsize=(3.6 * len(runs), 3.4))
+    FigureCanvasAgg(fig)
+    lims = _limits([r.frames for r in runs])
+    arts = []
+    for a, (run, title) in enumerate(zip(runs, titles)):
+        ax = fig.add_subplot(1, len(runs), a + 1, projection="3d")
+        arts.append((ax, _MplCloth(ax, cloth, run.frames[0], colliders=colliders,
+                                   limits=lims)))
+        ax.set_title(title, fontsize=9)
+    n = max(len(r.frames) for r in runs)
+
+    def update(i):
+        for (ax, art), run, title in zip(arts, runs, titles):
+            f = min(i, len(run.frames) - 1)
+            art.update(run.frames[f])
+            t = run.times[f]
+            tag = f" – unstable at step {run.unstable_step}" if (
+                not run.stable and f == len(run.frames) - 1) else ""
+            ax.set_title(f"{title}\nt = {t:.2f} s{tag}", fontsize=9)
+
+    return ui.animation_html(fig, update, n, interval=interval, max_frames=min(max_frames, 60),
+                             dpi=dpi)
+
+
+def pyvista_scene(cloth, x, colliders=(), plotter=None, color="#4c8bd6", window_size=(480, 360)):
+    """A PyVista plotter with the cloth at positions ``x`` and the obstacles.
+
+    Returns
+    -------
+    plotter : pyvista.Plotter
+    mesh : pyvista.PolyData
+        The cloth surface; set ``mesh.points = x`` to move it.
+    """
+    import pyvista as pv
+
+    if plotter is None:
+        plotter = pv.Plotter(off_screen=True, window_size=list(window_size))
+    faces = np.hstack([np.full((cloth.faces.shape[0], 1), 3), cloth.faces]).ravel()
+    mesh = pv.PolyData(np.array(x, dtype=float), faces)
+    plotter.add_mesh(mesh, color=color, show_edges=True, edge_color="#34495e",
+                     line_width=0.5, ambient=0.35, diffuse=0.7)
+    if cloth.pinned.size:
+        plotter.add_points(np.array(x[cloth.pinned]), color="crimson", point_size=10,
+                           render_points_as_spheres=True)
+    for obj in colliders:
+        if isinstance(obj, Sphere):
+            plotter.add_mesh(pv.Sphere(radius=obj.radius * 0.985, center=obj.center,
+                                       theta_resolution=32, phi_resolution=32),
+                             color="#bbbbbb")
+        elif isinstance(obj, Plane):
+            nrm = np.asarray(obj.normal, float)
+            nrm = nrm / np.linalg.norm(nrm)
+            plotter.add_mesh(pv.Plane(center=nrm * obj.height, direction=nrm, i_size=3,
+                                      j_size=3), color="#dddddd", opacity=0.6)
+    plotter.set_background("white")
+    return plotter, mesh
+
+
+class _PvCloth:
+    """A cloth in a :class:`ui.PyVistaPanel`, updated in place."""
+
+    def __init__(self, panel, cloth, x, color):
+        self.panel = panel
+        self.cloth = cloth
+        _, self.mesh = pyvista_scene(cloth, x, plotter=panel.plotter, color=color)
+        self.pins = None
+
+    def update(self, x):
+        self.mesh.points = np.asarray(x, dtype=float)
+
+
+class ClothComparison:
+    """Explicit Euler and Baraff–Witkin implicit Euler side by side on the same cloth.
+
+    Sliders for the step size h, the stiffness k (all three spring kinds) and the spring
+    damping k_d; **Run** simulates both methods (the same cloth, the same h), then **Play**
+    or the frame slider scrubs the frames. Each panel has its diagnostics: max strain,
+    energy, CG iterations of that step, and "unstable at step N" when explicit Euler
+    blows up.
+
+    Parameters
+    ----------
+    m : int, optional
+        Particles per side (m × m grid, pinned at its two top corners).
+    duration : float, optional
+        Simulated time (s); the number of steps is duration / h (capped by ``max_steps``).
+    max_steps : int, optional
+    frames : int, optional
+        Frames kept for playback.
+    backend : {"auto", "pyvista", "matplotlib"}, optional
+        3D renderer. ``auto`` uses PyVista when it can render, else matplotlib.
+    h, k, damping : float, optional
+        Initial slider values.
+    strain_limit : float, optional
+        Provot's τc for both methods (None: off).
+    mass : float, optional
+        Particle mass.
+
+    Attributes
+    ----------
+    explorer : ui.Explorer
+        Controls, panels, readouts; display the comparison itself (``display(cmp)``).
+    runs : dict
+        The last runs, ``{"explicit": Simulation, "implicit": Simulation}``.
+    """
+
+    def __init__(self, m=11, duration=2.0, max_steps=400, frames=50, backend="auto",
+                 h=1 / 30, k=1e4, damping=1.0, strain_limit=None, mass=1.0):
+        import ipywidgets as widgets
+
+        self.m = int(m)
+        self.duration = float(duration)
+        self.max_steps = int(max_steps)
+        self.n_frames = int(frames)
+        self.strain_limit = strain_limit
+        self.mass = float(mass)
+        self.backend = self._choose_backend(backend)
+        self.cloth = self._make(k, damping)
+        self.runs = {}
+        x0 = self.cloth.x0
+        self.lims = (x0.min(axis=0) - np.array([0.3, 0.3, 1.4]),
+                     x0.max(axis=0) + np.array([0.3, 0.3, 0.2]))
+        self.panels, self.art = [], []
+        for name, color in (("explicit", "#e07b39"), ("implicit", "#4c8bd6")):
+            if self.backend == "pyvista":
+                panel = ui.PyVistaPanel(window_size=(400, 330))
+                art = _PvCloth(panel, self.cloth, x0, color)
+                self._camera(panel.plotter)
+            else:
+                panel = ui.FigurePanel(figsize=(4.2, 3.6), dpi=80)
+                ax = panel.fig.add_subplot(projection="3d")
+                art = _MplCloth(ax, self.cloth, x0, color=color, limits=self.lims)
+            self.panels.append(panel)
+            self.art.append(art)
+        self.readouts = [ui.Readout(), ui.Readout()]
+        box, self.frame = ui.player(self.n_frames, interval=80)
+        self.player = box
+        diag = widgets.HBox([widgets.VBox([widgets.HTML("<b>explicit</b>"), self.readouts[0].widget],
+                                          layout={"width": "420px"}),
+                             widgets.VBox([widgets.HTML("<b>implicit</b>"), self.readouts[1].widget],
+                                          layout={"width": "420px"})])
+        controls = {
+            "h": ui.slider("step h (s)", 1e-3, 1 / 20, 0.1, h, log=True, continuous=False,
+                           readout_format=".4f"),
+            "k": ui.slider("stiffness k (N/m)", 1e2, 1e5, 0.1, k, log=True, continuous=False,
+                           readout_format=".3g"),
+            "damping": ui.slider("damping k_d", 0.0, 20.0, 0.5, damping, continuous=False),
+        }
+        self.frame.observe(self._on_frame, names="value")
+        self.explorer = ui.Explorer(self.update, controls, self.panels,
+                                    titles=["explicit Euler 显式欧拉", "implicit (Baraff–Witkin) 隐式"],
+                                    run_button=True, extra=[diag, self.player])
+
+    @staticmethod
+    def _choose_backend(backend):
+        ui_choice = ui  # noqa: F841
+        if backend not in ("auto", "pyvista", "matplotlib"):
+            raise ValueError(f"`backend` must be 'auto', 'pyvista' or 'matplotlib', got {backend!r}")
+        if backend != "auto":
+            return backend
+        try:
+            panel = ui.PyVistaPanel(window_size=(32, 32))
+            panel.png()
+            panel.plotter.close()
+            return "pyvista"
+        except Exception:
+            return "matplotlib"
+
+    def _camera(self, plotter):
+        lo, hi = self.lims
+        c = (lo + hi) / 2
+        plotter.camera_position = [(c[0] + 1.2, c[1] - 3.2, c[2] + 0.9), tuple(c), (0, 0, 1)]
+
+    def _make(self, k, damping):
+        return grid(self.m, self.m, size=1.0, mass=self.mass, k_struct=k, damping=damping,
+                    pinned="top corners")
+
+    def update(self, h, k, damping):
+        """Run both methods for the slider values; returns the summary diagnostics."""
+        t0 = time.perf_counter()
+        self.cloth = self._make(k, damping)
+        steps = int(min(self.max_steps, max(1, round(self.duration / h))))
+        every = max(1, int(np.ceil(steps / (self.n_frames - 1))))
+        self.runs = {name: simulate(self.cloth, name, h, steps, record_every=every,
+                                    strain_limit=self.strain_limit)
+                     for name in ("explicit", "implicit")}
+        self.every = every
+        self.frame.value = 0
+        self._draw(0)
+        exp, imp = self.runs["explicit"], self.runs["implicit"]
+        out = {"steps": steps, "simulated": f"{steps * h:.2f} s",
+               "compute": f"{time.perf_counter() - t0:.2f} s"}
+        if not exp.stable:
+            out["warning"] = f"explicit Euler unstable at step {exp.unstable_step}"
+        return out
+
+    def _draw(self, f):
+        for name, art, readout in zip(("explicit", "implicit"), self.art, self.readouts):
+            run = self.runs.get(name)
+            if run is None:
+                continue
+            g = min(f, len(run.frames) - 1)
+            art.update(run.frames[g])
+            step = min(g * self.every, run.steps)
+            vals = {"t": f"{step * run.h:.2f} s", "max strain": float(run.max_strain[step]),
+                    "energy": float(run.energy[step])}
+            if name == "implicit":
+                vals["CG iterations"] = int(run.cg_iterations[step])
+            warn = None
+            if not run.stable:
+                warn = f"unstable at step {run.unstable_step}"
+            readout.update(vals, warning=warn)
+
+    def _on_frame(self, change):
+        self._draw(int(change["new"]))
+        for p in self.panels:
+            p.refresh()
+
+    def _ipython_display_(self):
+        self.explorer._ipython_display_()
