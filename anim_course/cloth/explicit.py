@@ -25,7 +25,7 @@ import numpy as np
 
 from .._checks import check_int, check_positive, check_scalar
 from .collision import collide
-from .forces import _check_state, _geometry, total_force
+from .forces import _check_state, _lengths, total_force
 from .model import Cloth
 
 __all__ = ["StepInfo", "limit_strain", "step_explicit", "detect_blowup", "BLOWUP_STRAIN",
@@ -189,7 +189,7 @@ def limit_strain(cloth: Cloth, x, tau_c=0.1, *, max_iter=200, tol=1e-9, omega=1.
     lmax_all = (1.0 + tau_c) * cloth.rest_lengths
     sweeps = 0
     for sweeps in range(1, max_iter + 1):                 # loop over sweeps
-        _, length, _ = _geometry(cloth, x)
+        length = _lengths(cloth, x)
         viol = np.flatnonzero(length > lmax_all * (1.0 + tol))
         viol = viol[(w[i_all[viol]] + w[j_all[viol]]) > 0]   # both ends pinned: nothing to do
         if viol.size == 0:
@@ -213,7 +213,7 @@ def limit_strain(cloth: Cloth, x, tau_c=0.1, *, max_iter=200, tol=1e-9, omega=1.
             corr = (shorten / (ln * (wi + wj)))[:, None] * d
             x[i] += wi[:, None] * corr                    # move i towards j
             x[j] -= wj[:, None] * corr                    # and j towards i
-    _, length, _ = _geometry(cloth, x)
+    length = _lengths(cloth, x)
     ok = bool(np.all((length <= lmax_all * (1.0 + tol)) |
                      ((w[i_all] + w[j_all]) == 0)))
     return x, sweeps, ok
@@ -223,9 +223,9 @@ def _blowup_reason(cloth, x, v, blowup_strain, blowup_speed):
     """(reason or "", spring lengths or None, squared speeds or None)."""
     if not (np.all(np.isfinite(x)) and np.all(np.isfinite(v))):
         return "non-finite positions or velocities", None, None
-    _, length, _ = _geometry(cloth, x)
+    length = _lengths(cloth, x)
     smax = float(np.max(length / cloth.rest_lengths)) if cloth.n_springs else 1.0
-    v2 = np.einsum("na,na->n", v, v)
+    v2 = v[:, 0] ** 2 + v[:, 1] ** 2 + v[:, 2] ** 2
     if smax > blowup_strain:
         return (f"a spring is stretched to {smax:.3g} rest lengths (> {blowup_strain:g})",
                 length, v2)
@@ -266,7 +266,7 @@ def _finish(cloth, x_old, v_old, x, v, info, blowup_strain, blowup_speed):
         info.status = "unstable"
         info.message = "step blew up: " + why + "; the state before the step is returned"
         x, v = x_old.copy(), v_old.copy()
-        _, length, _ = _geometry(cloth, x)
+        length = _lengths(cloth, x)
         v2 = np.einsum("na,na->n", v, v)
     info.max_strain = float(np.max(length / cloth.rest_lengths)) if cloth.n_springs else 1.0
     # E = ½ Σ m |v|² + ½ Σ k (l − l⁰)² − Σ m g·x
@@ -328,13 +328,16 @@ def step_explicit(cloth: Cloth, x, v, h, strain_limit=None, *, colliders=(),
     h = check_positive(h, "h")
     x = _check_state(cloth, x)
     v = _check_state(cloth, v, "v")
-    free = cloth.free
+    pinned = cloth.pinned
     # lecture 14, explicit Euler: a^{t+h} = M⁻¹ f^t
-    a = total_force(cloth, x, v) / cloth.mass[:, None]
-    a[~free] = 0.0
+    a = total_force(cloth, x, v)
+    a /= cloth.mass[:, None]
+    a[pinned] = 0.0
     # v^{t+h} = v^t + h a^{t+h}
-    v_new = v + h * a
-    v_new[~free] = 0.0
+    a *= h
+    v_new = a
+    v_new += v
+    v_new[pinned] = 0.0
     # x^{t+h} = x^t + h v^{t+h}
     x_new = x + h * v_new
     info = StepInfo()
@@ -348,5 +351,5 @@ def step_explicit(cloth: Cloth, x, v, h, strain_limit=None, *, colliders=(),
                     info.message = (f"deformation limiting did not converge in {limit_iter} "
                                     "sweeps")
     if colliders:
-        info.contacts = collide(x_new, v_new, colliders, free=free)
+        info.contacts = collide(x_new, v_new, colliders, free=cloth.free)
     return _finish(cloth, x, v, x_new, v_new, info, blowup_strain, blowup_speed)

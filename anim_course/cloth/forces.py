@@ -88,13 +88,25 @@ def spring_force(xi, xj, k, l0):
     return (k * (length - l0) / length)[..., None] * d
 
 
+def _diff(cloth: Cloth, x):
+    """x_j − x_i for every spring, shape (E, 3) (``np.take`` gathers)."""
+    d = np.take(x, cloth.springs[:, 1], axis=0)
+    d -= np.take(x, cloth.springs[:, 0], axis=0)
+    return d
+
+
+def _lengths(cloth: Cloth, x):
+    """|x_j − x_i| for every spring, shape (E,)."""
+    d = _diff(cloth, x)
+    return np.sqrt(d[:, 0] ** 2 + d[:, 1] ** 2 + d[:, 2] ** 2)
+
+
 def _geometry(cloth: Cloth, x):
     """d = x_j − x_i, l = |d|, u = d / l per spring (a zero-length spring gets u = 0)."""
-    i, j = cloth.springs[:, 0], cloth.springs[:, 1]
-    d = x[j] - x[i]
-    length = np.sqrt(np.einsum("ea,ea->e", d, d))
+    d = _diff(cloth, x)
+    length = np.sqrt(d[:, 0] ** 2 + d[:, 1] ** 2 + d[:, 2] ** 2)
     safe = np.where(length > 0, length, 1.0)
-    u = d / safe[:, None]
+    u = d * (1.0 / safe)[:, None]
     return d, length, u
 
 
@@ -138,15 +150,19 @@ def spring_forces(cloth: Cloth, x, v=None):
            [-5.,  0.,  0.]])
     """
     x = _check_state(cloth, x)
-    d, length, u = _geometry(cloth, x)
+    d = _diff(cloth, x)
+    length = np.sqrt(d[:, 0] ** 2 + d[:, 1] ** 2 + d[:, 2] ** 2)
+    inv = 1.0 / np.where(length > 0, length, np.inf)
     # lecture 14, Hooke: f_ij = k_ij (|x_j − x_i| − l⁰_ij) (x_j − x_i)/|x_j − x_i|
     mag = cloth.k * (length - cloth.rest_lengths)
     if v is not None:
         v = _check_state(cloth, v, "v")
-        i, j = cloth.springs[:, 0], cloth.springs[:, 1]
-        # spring damping along the spring: k_d ((v_j − v_i) · u)
-        mag = mag + cloth.damping * np.einsum("ea,ea->e", v[j] - v[i], u)
-    return _scatter(cloth, mag[:, None] * u)
+        dv = _diff(cloth, v)
+        # spring damping along the spring: k_d ((v_j − v_i) · u),  u = d / l
+        mag += cloth.damping * (dv[:, 0] * d[:, 0] + dv[:, 1] * d[:, 1] + dv[:, 2] * d[:, 2]) * inv
+    mag *= inv
+    d *= mag[:, None]                      # f_ij on i, one row per spring
+    return _scatter(cloth, d)
 
 
 def total_force(cloth: Cloth, x, v):
@@ -307,8 +323,7 @@ def strain(cloth: Cloth, x):
     1.0
     """
     x = _check_state(cloth, x)
-    _, length, _ = _geometry(cloth, x)
-    return length / cloth.rest_lengths
+    return _lengths(cloth, x) / cloth.rest_lengths
 
 
 def energy(cloth: Cloth, x, v):
@@ -325,7 +340,7 @@ def energy(cloth: Cloth, x, v):
     """
     x = _check_state(cloth, x)
     v = _check_state(cloth, v, "v")
-    _, length, _ = _geometry(cloth, x)
+    length = _lengths(cloth, x)
     kinetic = 0.5 * float(np.dot(cloth.mass, np.einsum("na,na->n", v, v)))
     elastic = 0.5 * float(np.dot(cloth.k, (length - cloth.rest_lengths) ** 2))
     grav = -float(np.dot(cloth.mass, x @ cloth.gravity))

@@ -31,7 +31,7 @@ import scipy.sparse as sp
 from .._checks import check_choice, check_int, check_positive
 from .collision import collide
 from .explicit import BLOWUP_SPEED, BLOWUP_STRAIN, StepInfo, _finish, limit_strain
-from .forces import _check_state, _geometry, _incidence, _pattern
+from .forces import _check_state, _diff, _geometry, _incidence, _pattern
 from .model import Cloth
 
 __all__ = ["implicit_system", "modified_pcg", "step_implicit"]
@@ -96,8 +96,8 @@ def _system_parts(cloth: Cloth, x, v, h, definite):
     np.take(stack, _pattern(cloth)["order"], axis=0, out=ws["A"].data.reshape(-1, 9))
     ws["diag"] = diag
     # b = h f^t + h² (∂f/∂x) v^t, with (∂f/∂x v)_i = Σ K (v_j − v_i): one sum per particle
-    dvel = v[j] - v[i]
-    s = np.einsum("ea,ea->e", dvel, u)
+    dvel = _diff(cloth, v)
+    s = dvel[:, 0] * u0 + dvel[:, 1] * u1 + dvel[:, 2] * u2
     coef_u = cloth.k * (length - cloth.rest_lengths) + cloth.damping * s \
         + h * (cloth.k - kc) * s
     w = coef_u[:, None] * u + (h * kc)[:, None] * dvel
@@ -221,21 +221,29 @@ def modified_pcg(A, b, z=None, free=None, *, preconditioner=None, tol=1e-4, maxi
     b = np.asarray(b, dtype=float)
     n = b.shape[0]
     dot = _dot
-    S = np.ones(n) if free is None else np.asarray(free, dtype=float)
+    if free is None:
+        fixed = np.zeros(0, dtype=np.int64)
+    else:
+        fixed = np.flatnonzero(np.asarray(free, dtype=float) == 0)   # constrained entries
     dv = np.zeros(n) if z is None else np.array(z, dtype=float)
-    dv *= 1.0 - S                                          # Δv = z on constrained entries
+    keep = np.ones(n, dtype=bool)
+    keep[fixed] = False
+    dv[keep] = 0.0                                         # Δv = z on constrained entries
     precond = (lambda r: r.copy()) if preconditioner is None else preconditioner
     maxiter = n if maxiter is None else maxiter
-    bf = S * b                                             # filter(b)
+    bf = b.copy()
+    bf[fixed] = 0.0                                        # filter(b)
     bnorm = np.sqrt(dot(bf, bf))
-    r = S * (b - A @ dv)                                   # r = filter(b − AΔv)
+    r = b - A @ dv
+    r[fixed] = 0.0                                         # r = filter(b − AΔv)
     if bnorm == 0.0:
         rn = np.sqrt(dot(r, r))
         if rn == 0.0:
             return dv, 0, 0.0, "ok"
         bnorm = rn
     delta0 = dot(bf, precond(bf)) or dot(r, precond(r))
-    c = S * precond(r)                                     # c = filter(P⁻¹ r)
+    c = precond(r)
+    c[fixed] = 0.0                                         # c = filter(P⁻¹ r)
     delta_new = dot(r, c)
     it = 0
     status = "ok"
@@ -244,19 +252,20 @@ def modified_pcg(A, b, z=None, free=None, *, preconditioner=None, tol=1e-4, maxi
             status = "maxiter"
             break
         q = A @ c
-        q *= S                                             # q = filter(A c)
+        q[fixed] = 0.0                                     # q = filter(A c)
         cq = dot(c, q)
         if cq <= 0.0:
             status = "not positive definite"
             break
         alpha = delta_new / cq
         dv += alpha * c
-        r -= alpha * q
+        q *= alpha
+        r -= q
         s = precond(r)                                     # s = P⁻¹ r
         delta_old, delta_new = delta_new, dot(r, s)
-        s += (delta_new / delta_old) * c
-        s *= S
-        c = s                                              # c = filter(s + β c)
+        c *= delta_new / delta_old
+        c += s
+        c[fixed] = 0.0                                     # c = filter(s + β c)
         it += 1
     return dv, it, float(np.sqrt(dot(r, r)) / bnorm), status
 

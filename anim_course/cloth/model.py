@@ -322,7 +322,7 @@ def grid(m, n, size=1.0, mass=1.0, k_struct=1e4, k_shear=None, k_bend=None, damp
     drag : float, optional
         Air drag coefficient c.
     plane : {"xy", "xz"}, optional
-        ``"xy"``: a horizontal sheet, i along −y... j along +x; ``"xz"``: a hanging
+        ``"xy"``: a horizontal sheet, j along +x and i along −y; ``"xz"``: a hanging
         curtain, j along +x and i downwards (−z).
     origin : array_like (3,), optional
         Position of particle [0, 0].
