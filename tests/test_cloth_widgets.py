@@ -16,9 +16,9 @@ def test_comparison_widget_runs_both_methods_and_scrubs_frames():
     assert not exp.stable and imp.stable
     assert "unstable at step" in cmp.readouts[0].widget.value
     assert "CG iterations" in cmp.readouts[1].widget.value
-    before = cmp.panels[1].widget.value
+    before = cmp.panels[0].widget.value
     cmp.frame.value = 8                               # Play / scrub
-    assert cmp.panels[1].widget.value != before
+    assert cmp.panels[0].widget.value != before
     assert "max strain" in cmp.readouts[1].widget.value
     cmp.explorer.set(h=2e-3, k=1e3)                   # a setting where explicit Euler survives
     assert cmp.runs["explicit"].stable

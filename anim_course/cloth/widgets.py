@@ -291,6 +291,27 @@ def pyvista_scene(cloth, x, colliders=(), plotter=None, color="#4c8bd6", window_
     return plotter, mesh
 
 
+class _ThreadSafePanel(ui.PyVistaPanel):
+    """A :class:`ui.PyVistaPanel` whose OpenGL context is made current for each render and
+    released afterwards.
+
+    Recent Jupyter kernels run widget callbacks (slider changes, button clicks) in a
+    *subshell* thread, not the main thread; an EGL context left current in the main thread
+    then renders garbage from the callback thread. Bracketing every render with
+    MakeCurrent/ReleaseCurrent lets any thread render.
+    """
+
+    def png(self) -> bytes:
+        win = getattr(self.plotter, "render_window", None) or getattr(self.plotter, "ren_win", None)
+        if win is not None:
+            win.MakeCurrent()
+        try:
+            return super().png()
+        finally:
+            if win is not None and hasattr(win, "ReleaseCurrent"):
+                win.ReleaseCurrent()
+
+
 class _PvCloth:
     """A cloth in a :class:`ui.PyVistaPanel`, updated in place."""
 
@@ -353,27 +374,32 @@ class ClothComparison:
         self.cloth = self._make(k, damping)
         self.runs = {}
         x0 = self.cloth.x0
-        self.lims = (x0.min(axis=0) - np.array([0.3, 0.3, 1.4]),
+        self.lims = (x0.min(axis=0) - np.array([0.3, 0.3, 1.1]),
                      x0.max(axis=0) + np.array([0.3, 0.3, 0.2]))
-        self.panels, self.art = [], []
-        for name, color in (("explicit", "#e07b39"), ("implicit", "#4c8bd6")):
-            if self.backend == "pyvista":
-                panel = ui.PyVistaPanel(window_size=(400, 330))
-                art = _PvCloth(panel, self.cloth, x0, color)
+        # one panel with two views (one render window: explicit left, implicit right)
+        self.art = []
+        if self.backend == "pyvista":
+            panel = _ThreadSafePanel(window_size=(820, 340), shape=(1, 2), border=False)
+            for a, (name, color) in enumerate((("explicit", "#e07b39"), ("implicit", "#4c8bd6"))):
+                panel.plotter.subplot(0, a)
+                self.art.append(_PvCloth(panel, self.cloth, x0, color))
+                panel.plotter.add_text(name, font_size=10, color="black")
                 self._camera(panel.plotter)
-            else:
-                panel = ui.FigurePanel(figsize=(4.2, 3.6), dpi=80)
-                ax = panel.fig.add_subplot(projection="3d")
-                art = _MplCloth(ax, self.cloth, x0, color=color, limits=self.lims)
-            self.panels.append(panel)
-            self.art.append(art)
+        else:
+            panel = ui.FigurePanel(figsize=(8.4, 3.6), dpi=80)
+            for a, (name, color) in enumerate((("explicit", "#e07b39"), ("implicit", "#4c8bd6"))):
+                ax = panel.fig.add_subplot(1, 2, a + 1, projection="3d")
+                self.art.append(_MplCloth(ax, self.cloth, x0, color=color, limits=self.lims))
+                ax.set_title(name, fontsize=9)
+        self.panels = [panel]
         self.readouts = [ui.Readout(), ui.Readout()]
         box, self.frame = ui.player(self.n_frames, interval=80)
         self.player = box
-        diag = widgets.HBox([widgets.VBox([widgets.HTML("<b>explicit</b>"), self.readouts[0].widget],
-                                          layout={"width": "420px"}),
-                             widgets.VBox([widgets.HTML("<b>implicit</b>"), self.readouts[1].widget],
-                                          layout={"width": "420px"})])
+        diag = widgets.HBox([
+            widgets.VBox([widgets.HTML("<b>explicit</b>"), self.readouts[0].widget],
+                         layout={"width": "410px"}),
+            widgets.VBox([widgets.HTML("<b>implicit</b>"), self.readouts[1].widget],
+                         layout={"width": "410px"})])
         controls = {
             "h": ui.slider("step h (s)", 1e-3, 1 / 20, 0.1, h, log=True, continuous=False,
                            readout_format=".4f"),
@@ -382,9 +408,10 @@ class ClothComparison:
             "damping": ui.slider("damping k_d", 0.0, 20.0, 0.5, damping, continuous=False),
         }
         self.frame.observe(self._on_frame, names="value")
-        self.explorer = ui.Explorer(self.update, controls, self.panels,
-                                    titles=["explicit Euler 显式欧拉", "implicit (Baraff–Witkin) 隐式"],
-                                    run_button=True, extra=[diag, self.player])
+        self.explorer = ui.Explorer(
+            self.update, controls, self.panels,
+            titles=["explicit Euler 显式欧拉 (left) · implicit Baraff–Witkin 隐式 (right)"],
+            run_button=True, extra=[diag, self.player])
 
     @staticmethod
     def _choose_backend(backend):
@@ -404,7 +431,7 @@ class ClothComparison:
     def _camera(self, plotter):
         lo, hi = self.lims
         c = (lo + hi) / 2
-        plotter.camera_position = [(c[0] + 1.2, c[1] - 3.2, c[2] + 0.9), tuple(c), (0, 0, 1)]
+        plotter.camera_position = [(c[0] + 1.0, c[1] - 2.7, c[2] + 0.8), tuple(c), (0, 0, 1)]
 
     def _make(self, k, damping):
         return grid(self.m, self.m, size=1.0, mass=self.mass, k_struct=k, damping=damping,
