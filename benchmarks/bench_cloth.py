@@ -72,7 +72,7 @@ for cells, (cloth, x, v, run) in STATES.items():
     CASES.append(Case(
         f"implicit step (modified PCG) {label}",
         (lambda c=cloth, x=x, v=v: step_implicit(c, x, v, H, **LOOSE)),
-        baseline=base, target_ms=TARGETS_IMPLICIT.get(cells), repeat=7,
+        baseline=base, target_ms=TARGETS_IMPLICIT.get(cells), repeat=15 if cells <= 64 else 5,
         note=(f"CG {info.cg_iterations} it, residual {info.residual:.1e}, "
               f"|Δv CG − direct|/|Δv| = {diff:.1e}, state max strain {run.max_strain[-1]:.2f}")))
     if cells == 64:
@@ -85,7 +85,7 @@ for cells, (cloth, x, v, run) in STATES.items():
     CASES.append(Case(
         f"explicit step {label}",
         (lambda c=cloth, x=x, v=v: step_explicit(c, x, v, 1e-3, **LOOSE)),
-        target_ms=TARGETS_EXPLICIT.get(cells), repeat=15))
+        target_ms=TARGETS_EXPLICIT.get(cells), repeat=25))
 
 
 if __name__ == "__main__":
