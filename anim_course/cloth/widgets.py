@@ -431,7 +431,8 @@ class ClothComparison:
     def _camera(self, plotter):
         lo, hi = self.lims
         c = (lo + hi) / 2
-        plotter.camera_position = [(c[0] + 1.0, c[1] - 2.7, c[2] + 0.8), tuple(c), (0, 0, 1)]
+        c[2] = hi[2] - 0.6                       # look at the upper part, where the cloth hangs
+        plotter.camera_position = [(c[0] + 0.9, c[1] - 2.4, c[2] + 0.7), tuple(c), (0, 0, 1)]
 
     def _make(self, k, damping):
         return grid(self.m, self.m, size=1.0, mass=self.mass, k_struct=k, damping=damping,
