@@ -151,18 +151,19 @@ def spring_forces(cloth: Cloth, x, v=None):
     """
     x = _check_state(cloth, x)
     d = _diff(cloth, x)
+    if v is not None:
+        v = _check_state(cloth, v, "v")
+        dv = _diff(cloth, v)
     length = np.sqrt(d[:, 0] ** 2 + d[:, 1] ** 2 + d[:, 2] ** 2)
     inv = 1.0 / np.where(length > 0, length, np.inf)
     # lecture 14, Hooke: f_ij = k_ij (|x_j − x_i| − l⁰_ij) (x_j − x_i)/|x_j − x_i|
     mag = cloth.k * (length - cloth.rest_lengths)
     if v is not None:
-        v = _check_state(cloth, v, "v")
-        dv = _diff(cloth, v)
         # spring damping along the spring: k_d ((v_j − v_i) · u),  u = d / l
         mag += cloth.damping * (dv[:, 0] * d[:, 0] + dv[:, 1] * d[:, 1] + dv[:, 2] * d[:, 2]) * inv
     mag *= inv
-    d *= mag[:, None]                      # f_ij on i, one row per spring
-    return _scatter(cloth, d)
+    w = d * mag[:, None]                   # f_ij on i, one row per spring
+    return _scatter(cloth, w)
 
 
 def total_force(cloth: Cloth, x, v):
@@ -181,7 +182,10 @@ def total_force(cloth: Cloth, x, v):
     x = _check_state(cloth, x)
     v = _check_state(cloth, v, "v")
     f = spring_forces(cloth, x, v)
-    f += cloth.mass[:, None] * cloth.gravity
+    weight = cloth._cache.get("weight")
+    if weight is None:
+        weight = cloth._cache["weight"] = cloth.mass[:, None] * cloth.gravity
+    f += weight
     if cloth.drag:
         f -= cloth.drag * v
     return f
