@@ -66,6 +66,8 @@ __all__ = [
     "animation_html",
     "pyvista_backend",
     "PyVistaPanel",
+    "plotter_image",
+    "plotter_png",
     "show",
 ]
 
@@ -764,6 +766,28 @@ def pyvista_backend() -> str:
 _RENDER_LOCK = threading.Lock()
 
 
+def plotter_image(plotter):
+    """Render an off-screen PyVista plotter and return its picture as an RGB(A) array.
+
+    Safe from any thread: rendering happens under a lock, with the plotter's GL context
+    made current before and released after (JupyterLab 4 runs widget callbacks on a
+    kernel subshell thread).
+    """
+    with _RENDER_LOCK:
+        rw = plotter.ren_win
+        rw.MakeCurrent()
+        try:
+            plotter.render()
+            return plotter.screenshot(return_img=True)
+        finally:
+            rw.ReleaseCurrent()
+
+
+def plotter_png(plotter) -> bytes:
+    """:func:`plotter_image` encoded as PNG bytes."""
+    return _encode_rgba(plotter_image(plotter))
+
+
 class PyVistaPanel:
     """An off-screen PyVista plotter rendered into an image widget.
 
@@ -797,15 +821,7 @@ class PyVistaPanel:
 
     def png(self) -> bytes:
         """Render and return the current picture as PNG bytes."""
-        with _RENDER_LOCK:
-            rw = self.plotter.ren_win
-            rw.MakeCurrent()
-            try:
-                self.plotter.render()
-                img = self.plotter.screenshot(return_img=True)
-            finally:
-                rw.ReleaseCurrent()
-        return _encode_rgba(img)
+        return plotter_png(self.plotter)
 
     def refresh(self) -> None:
         t0 = time.perf_counter()

@@ -291,27 +291,6 @@ def pyvista_scene(cloth, x, colliders=(), plotter=None, color="#4c8bd6", window_
     return plotter, mesh
 
 
-class _ThreadSafePanel(ui.PyVistaPanel):
-    """A :class:`ui.PyVistaPanel` whose OpenGL context is made current for each render and
-    released afterwards.
-
-    Recent Jupyter kernels run widget callbacks (slider changes, button clicks) in a
-    *subshell* thread, not the main thread; an EGL context left current in the main thread
-    then renders garbage from the callback thread. Bracketing every render with
-    MakeCurrent/ReleaseCurrent lets any thread render.
-    """
-
-    def png(self) -> bytes:
-        win = getattr(self.plotter, "render_window", None) or getattr(self.plotter, "ren_win", None)
-        if win is not None:
-            win.MakeCurrent()
-        try:
-            return super().png()
-        finally:
-            if win is not None and hasattr(win, "ReleaseCurrent"):
-                win.ReleaseCurrent()
-
-
 class _PvCloth:
     """A cloth in a :class:`ui.PyVistaPanel`, updated in place."""
 
@@ -379,7 +358,7 @@ class ClothComparison:
         # one panel with two views (one render window: explicit left, implicit right)
         self.art = []
         if self.backend == "pyvista":
-            panel = _ThreadSafePanel(window_size=(820, 340), shape=(1, 2), border=False)
+            panel = ui.PyVistaPanel(window_size=(820, 340), shape=(1, 2), border=False)
             for a, (name, color) in enumerate((("explicit", "#e07b39"), ("implicit", "#4c8bd6"))):
                 panel.plotter.subplot(0, a)
                 self.art.append(_PvCloth(panel, self.cloth, x0, color))

@@ -95,22 +95,11 @@ class MeshPicture:
     """
 
     def __init__(self, plotter):
-        rw = plotter.ren_win
-        rw.MakeCurrent()
         try:
-            plotter.render()
-            img = plotter.screenshot(return_img=True)
+            self.image = ui.plotter_image(plotter)
         finally:
-            rw.ReleaseCurrent()
             plotter.close()
-        import io
-
-        from PIL import Image as PILImage
-
-        buf = io.BytesIO()
-        PILImage.fromarray(img).save(buf, format="png")
-        self._png = buf.getvalue()
-        self.image = img
+        self._png = ui._encode_rgba(self.image)
 
     def _repr_png_(self) -> bytes:
         return self._png
