@@ -1,0 +1,526 @@
+"""Skeletons and forward kinematics (正向运动学, lecture 10-IK1).
+
+Two kinds of skeleton are used in the course:
+
+* :class:`Chain` – a serial chain of revolute (hinge) joints, planar or in 3D. It is the
+  object the IK solvers work on: joint angles ``theta`` (关节角, θ ∈ R^m) map to the joint
+  positions and the end effector (末端影响器) ``P = f(theta)``.
+* :class:`Skeleton` – a joint tree (关节树) as stored in a BVH file: per joint a parent, an
+  offset from the parent, the rotation order of its Euler channels and optional joint
+  limits. :func:`fk` computes the whole tree "from the root to the leaves by depth-first
+  traversal" (从根节点到叶节点进行深度优先遍历), exactly as the notes describe.
+
+Frames. Joint ``j`` of a chain has the world rotation ``R_j = R_{j-1} Rot(a_j, θ_j)``
+(``R_{-1}`` = identity) and the bone of joint ``j`` goes from ``p_j`` to
+``p_{j+1} = p_j + R_j o_j`` where ``o_j`` is the bone's offset in its local frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .._checks import as_array, check_int, check_positive, describe
+
+__all__ = [
+    "rotation_matrix",
+    "euler_matrix",
+    "Chain",
+    "planar_chain",
+    "spatial_chain",
+    "random_chain",
+    "chain_frames",
+    "chain_fk",
+    "Skeleton",
+    "fk",
+]
+
+
+# ---------------------------------------------------------------------------------------
+# Rotations
+# ---------------------------------------------------------------------------------------
+
+
+def rotation_matrix(axis, angle) -> np.ndarray:
+    """Rotation matrices about unit ``axis`` by ``angle`` (Rodrigues' formula), vectorised.
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+        Rotation axes (normalised here).
+    angle : array_like, shape (...)
+        Angles in radians; broadcast against ``axis[..., 0]``.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Examples
+    --------
+    >>> R = rotation_matrix([0, 0, 1], np.pi / 2)
+    >>> np.round(R @ [1.0, 0, 0], 12)
+    array([0., 1., 0.])
+    """
+    a = np.asarray(axis, dtype=float)
+    a = a / np.linalg.norm(a, axis=-1, keepdims=True)
+    t = np.asarray(angle, dtype=float)
+    shape = np.broadcast_shapes(a.shape[:-1], t.shape)
+    a = np.broadcast_to(a, shape + (3,))
+    t = np.broadcast_to(t, shape)
+    c, s = np.cos(t)[..., None, None], np.sin(t)[..., None, None]
+    x, y, z = a[..., 0], a[..., 1], a[..., 2]
+    zero = np.zeros_like(x)
+    K = np.stack([zero, -z, y, z, zero, -x, -y, x, zero], axis=-1).reshape(shape + (3, 3))
+    outer = a[..., :, None] * a[..., None, :]
+    eye = np.broadcast_to(np.eye(3), shape + (3, 3))
+    # R = cos θ I + sin θ [a]x + (1 − cos θ) a aᵀ
+    return c * eye + s * K + (1.0 - c) * outer
+
+
+_AXES = {"X": np.array([1.0, 0, 0]), "Y": np.array([0, 1.0, 0]), "Z": np.array([0, 0, 1.0])}
+
+
+def euler_matrix(angles_deg, order: str) -> np.ndarray:
+    """Rotation from Euler angles in degrees applied in the BVH channel ``order``.
+
+    ``order="ZXY"`` with angles ``(z, x, y)`` gives ``R = Rz(z) Rx(x) Ry(y)``: the order
+    in which the channels are listed in a BVH file.
+
+    Parameters
+    ----------
+    angles_deg : array_like, shape (..., k)
+        One angle per letter of ``order``, in degrees.
+    order : str
+        Axis letters, for instance ``"ZXY"``.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Examples
+    --------
+    >>> R = euler_matrix([90.0, 0.0, 0.0], "ZXY")
+    >>> np.round(R @ [1.0, 0, 0], 12)
+    array([0., 1., 0.])
+    """
+    ang = np.asarray(angles_deg, dtype=float)
+    order = order.upper()
+    if ang.shape[-1] != len(order) or any(ch not in _AXES for ch in order):
+        raise ValueError(
+            f"`order` must be axis letters matching the last axis of `angles_deg` "
+            f"({ang.shape[-1]}), got {order!r}"
+        )
+    R = np.broadcast_to(np.eye(3), ang.shape[:-1] + (3, 3)).copy()
+    for k, ch in enumerate(order):
+        R = R @ rotation_matrix(_AXES[ch], np.deg2rad(ang[..., k]))
+    return R
+
+
+# ---------------------------------------------------------------------------------------
+# Serial chains of hinge joints
+# ---------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Chain:
+    """A serial chain of ``m`` revolute joints.
+
+    Attributes
+    ----------
+    offsets : ndarray, shape (m, 3)
+        Bone ``j`` (from joint ``j`` to joint ``j+1``) in the local frame of joint ``j``.
+    axes : ndarray, shape (m, 3)
+        Unit hinge axis ``a_j`` of joint ``j`` in the frame of its parent.
+    limits : ndarray, shape (m, 2) or None
+        Joint limits ``[θ_min, θ_max]`` in radians (关节限制), or None for free joints.
+    base : ndarray, shape (3,)
+        Position of joint 0 (the root).
+    planar : bool
+        All axes are z and all offsets lie in the xy plane: positions are returned in 2D.
+    """
+
+    offsets: np.ndarray
+    axes: np.ndarray
+    limits: np.ndarray | None = None
+    base: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    planar: bool = False
+
+    def __post_init__(self):
+        off = as_array(self.offsets, "offsets", ndim=2)
+        if off.shape[1] != 3 or off.shape[0] < 1:
+            raise ValueError(f"`offsets` must have shape (m, 3) with m >= 1, got {describe(off)}")
+        ax = as_array(self.axes, "axes", shape=off.shape)
+        n = np.linalg.norm(ax, axis=1)
+        if np.any(n < 1e-12):
+            raise ValueError("`axes` must be non-zero vectors")
+        object.__setattr__(self, "offsets", off)
+        object.__setattr__(self, "axes", ax / n[:, None])
+        object.__setattr__(self, "base", as_array(self.base, "base", shape=(3,)))
+        if self.limits is not None:
+            lim = as_array(self.limits, "limits", shape=(off.shape[0], 2))
+            if np.any(lim[:, 0] > lim[:, 1]):
+                raise ValueError("`limits` must have limits[:, 0] <= limits[:, 1]")
+            object.__setattr__(self, "limits", lim)
+
+    @property
+    def m(self) -> int:
+        """Number of joints (degrees of freedom, 自由度)."""
+        return self.offsets.shape[0]
+
+    @property
+    def dim(self) -> int:
+        """Dimension of the task space (2 for planar chains, else 3)."""
+        return 2 if self.planar else 3
+
+    @property
+    def lengths(self) -> np.ndarray:
+        """Bone lengths ``L_j``."""
+        return np.linalg.norm(self.offsets, axis=1)
+
+    @property
+    def reach(self) -> float:
+        """Total length: no target farther than this from the base can be reached."""
+        return float(self.lengths.sum())
+
+    def check_theta(self, theta, name: str = "theta") -> np.ndarray:
+        """Validate a joint-angle vector of length ``m``."""
+        return as_array(theta, name, shape=(self.m,))
+
+    def clamp(self, theta) -> np.ndarray:
+        """Clamp angles into the joint limits (identity for a chain without limits)."""
+        theta = np.asarray(theta, dtype=float)
+        if self.limits is None:
+            return theta.copy()
+        return np.clip(theta, self.limits[:, 0], self.limits[:, 1])
+
+    def with_limits(self, limits) -> "Chain":
+        """The same chain with other joint limits (radians, shape (m, 2), or None)."""
+        return Chain(self.offsets, self.axes, limits, self.base, self.planar)
+
+
+def planar_chain(lengths, limits=None, base=(0.0, 0.0)) -> Chain:
+    """A planar arm: bones along local x, all hinges about z.
+
+    Parameters
+    ----------
+    lengths : array_like, shape (m,)
+        Bone lengths (positive).
+    limits : array_like, shape (m, 2), optional
+        Joint limits in radians.
+    base : array_like, shape (2,), optional
+        Position of the root joint.
+
+    Examples
+    --------
+    >>> chain = planar_chain([1.0, 1.0])
+    >>> chain_fk(chain, [0.0, np.pi / 2])[-1].round(12)
+    array([1., 1.])
+    """
+    L = as_array(lengths, "lengths", ndim=1, min_size=1)
+    if np.any(L <= 0):
+        raise ValueError(f"`lengths` must be positive, got {L}")
+    b = as_array(base, "base", shape=(2,))
+    m = L.size
+    off = np.zeros((m, 3))
+    off[:, 0] = L
+    axes = np.tile([0.0, 0.0, 1.0], (m, 1))
+    return Chain(off, axes, limits, np.array([b[0], b[1], 0.0]), planar=True)
+
+
+def spatial_chain(lengths, axes=None, limits=None, base=(0.0, 0.0, 0.0)) -> Chain:
+    """A 3D chain: bones along local x, hinge axes given (default alternating z, y).
+
+    Examples
+    --------
+    >>> chain = spatial_chain([1.0, 1.0, 1.0])
+    >>> chain.axes[:2].tolist()
+    [[0.0, 0.0, 1.0], [0.0, 1.0, 0.0]]
+    """
+    L = as_array(lengths, "lengths", ndim=1, min_size=1)
+    if np.any(L <= 0):
+        raise ValueError(f"`lengths` must be positive, got {L}")
+    m = L.size
+    if axes is None:
+        axes = np.array([[0.0, 0.0, 1.0] if j % 2 == 0 else [0.0, 1.0, 0.0] for j in range(m)])
+    off = np.zeros((m, 3))
+    off[:, 0] = L
+    return Chain(off, axes, limits, base, planar=False)
+
+
+def random_chain(rng, m: int, planar: bool = True, limits: bool = False) -> Chain:
+    """A random chain for tests and demos (lengths in [0.5, 1.5], random axes in 3D).
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        Source of randomness (``numpy.random.default_rng(seed)``).
+    m : int
+        Number of joints.
+    planar : bool
+        Planar chain (hinges about z) or 3D chain with random hinge axes.
+    limits : bool
+        Give each joint random limits containing 0.
+
+    Examples
+    --------
+    >>> random_chain(np.random.default_rng(0), 4).m
+    4
+    """
+    if not isinstance(rng, np.random.Generator):
+        raise TypeError(f"`rng` must be a numpy.random.Generator, got {describe(rng)}")
+    m = check_int(m, "m", low=1)
+    L = rng.uniform(0.5, 1.5, m)
+    lim = None
+    if limits:
+        lim = np.stack([-rng.uniform(0.5, 2.5, m), rng.uniform(0.5, 2.5, m)], axis=1)
+    if planar:
+        return planar_chain(L, lim)
+    axes = rng.normal(size=(m, 3))
+    axes[0] = [0.0, 0.0, 1.0]
+    return spatial_chain(L, axes, lim)
+
+
+def chain_frames(chain: Chain, theta) -> tuple[np.ndarray, np.ndarray]:
+    """World rotations of every joint and the joint positions (3D).
+
+    Returns
+    -------
+    R : ndarray, shape (m, 3, 3)
+        ``R_j = R_{j-1} Rot(a_j, θ_j)``.
+    p : ndarray, shape (m + 1, 3)
+        ``p_0 = base``, ``p_{j+1} = p_j + R_j o_j``; ``p_m`` is the end effector.
+    """
+    theta = chain.check_theta(theta)
+    local = rotation_matrix(chain.axes, theta)  # (m, 3, 3)
+    R = np.empty_like(local)
+    p = np.empty((chain.m + 1, 3))
+    p[0] = chain.base
+    acc = np.eye(3)
+    for j in range(chain.m):  # a loop over joints: each frame depends on its parent's
+        acc = acc @ local[j]
+        R[j] = acc
+        p[j + 1] = p[j] + acc @ chain.offsets[j]
+    return R, p
+
+
+def chain_fk(chain: Chain, theta) -> np.ndarray:
+    """Forward kinematics of a chain: joint positions, end effector last.
+
+    Parameters
+    ----------
+    chain : Chain
+    theta : array_like, shape (m,)
+        Joint angles in radians.
+
+    Returns
+    -------
+    ndarray, shape (m + 1, d)
+        ``d = 2`` for planar chains, else 3. Row ``m`` is ``P = f(θ)``.
+
+    Examples
+    --------
+    >>> chain_fk(planar_chain([2.0, 1.0]), [np.pi / 2, -np.pi / 2]).round(12)
+    array([[0., 0.],
+           [0., 2.],
+           [1., 2.]])
+    """
+    _, p = chain_frames(chain, theta)
+    return p[:, : chain.dim]
+
+
+# ---------------------------------------------------------------------------------------
+# Joint trees
+# ---------------------------------------------------------------------------------------
+
+
+@dataclass
+class Skeleton:
+    """A joint tree (关节树): names, parents, offsets, channels and optional limits.
+
+    Attributes
+    ----------
+    names : list of str
+        Joint names (unique).
+    parents : ndarray of int, shape (J,)
+        Parent index of every joint; ``-1`` for the root. Cycles are refused.
+    offsets : ndarray, shape (J, 3)
+        Offset of each joint from its parent, in the parent's frame (rest pose).
+    channels : list of tuple of str
+        BVH channels of every joint, e.g. ``("Xposition", "Yposition", "Zposition",
+        "Zrotation", "Xrotation", "Yrotation")`` for a root; ``()`` for an end site.
+    limits : ndarray, shape (J, 3, 2), optional
+        Per-joint limits in degrees for the rotation channels (in channel order);
+        ``±inf`` where free.
+    """
+
+    names: list
+    parents: np.ndarray
+    offsets: np.ndarray
+    channels: list
+    limits: np.ndarray | None = None
+
+    def __post_init__(self):
+        self.names = [str(n) for n in self.names]
+        J = len(self.names)
+        if J == 0:
+            raise ValueError("`names` must list at least one joint")
+        if len(set(self.names)) != J:
+            raise ValueError("`names` must be unique")
+        par = np.asarray(self.parents)
+        if par.shape != (J,) or not np.issubdtype(par.dtype, np.integer):
+            raise ValueError(f"`parents` must be {J} integers, got {describe(par)}")
+        if np.any((par < -1) | (par >= J)):
+            raise ValueError("`parents` entries must be -1 (root) or a joint index")
+        if not np.any(par == -1):
+            raise ValueError("`parents` has no root (-1): the skeleton is cyclic")
+        # Walk every joint up to the root; after J steps all must have reached -1.
+        up = par.copy()
+        for _ in range(J):
+            up = np.where(up >= 0, par[np.maximum(up, 0)], -1)
+        if np.any(up != -1):
+            bad = [self.names[i] for i in np.flatnonzero(up != -1)]
+            raise ValueError(f"`parents` contains a cycle (joints {bad} never reach a root)")
+        self.parents = par.astype(int)
+        self.offsets = as_array(self.offsets, "offsets", shape=(J, 3))
+        if len(self.channels) != J:
+            raise ValueError(f"`channels` must have one entry per joint ({J}), got {len(self.channels)}")
+        self.channels = [tuple(c) for c in self.channels]
+        for name, ch in zip(self.names, self.channels):
+            for c in ch:
+                if c not in _CHANNELS:
+                    raise ValueError(f"joint {name!r}: unknown channel {c!r}")
+        if self.limits is not None:
+            self.limits = as_array(self.limits, "limits", shape=(J, 3, 2), finite=False)
+
+    # -- structure ----------------------------------------------------------------------
+    @property
+    def n_joints(self) -> int:
+        return len(self.names)
+
+    def children(self, j: int) -> list[int]:
+        return [int(c) for c in np.flatnonzero(self.parents == j)]
+
+    def depth_first_order(self) -> list[int]:
+        """Joint indices in depth-first (pre-order) traversal from the root(s)."""
+        order, stack = [], [int(r) for r in np.flatnonzero(self.parents == -1)][::-1]
+        while stack:
+            j = stack.pop()
+            order.append(j)
+            stack.extend(self.children(j)[::-1])
+        return order
+
+    @property
+    def channel_slices(self) -> list[slice]:
+        """Where each joint's channels sit in a frame row."""
+        out, k = [], 0
+        for ch in self.channels:
+            out.append(slice(k, k + len(ch)))
+            k += len(ch)
+        return out
+
+    @property
+    def n_channels(self) -> int:
+        return sum(len(c) for c in self.channels)
+
+    def index(self, name: str) -> int:
+        try:
+            return self.names.index(name)
+        except ValueError:
+            raise ValueError(f"no joint named {name!r}; joints are {self.names}") from None
+
+    # -- channels to transforms ---------------------------------------------------------
+    def local_transforms(self, frames) -> tuple[np.ndarray, np.ndarray]:
+        """Local rotations and root translations from channel values.
+
+        Parameters
+        ----------
+        frames : array_like, shape (F, C) or (C,)
+            Channel values (positions in offset units, rotations in degrees).
+
+        Returns
+        -------
+        R : ndarray, shape (F, J, 3, 3)
+        t : ndarray, shape (F, J, 3)
+            Translation channels (zero for joints without them).
+        """
+        X = np.asarray(frames, dtype=float)
+        if X.ndim == 1:
+            X = X[None]
+        C = self.n_channels
+        if X.ndim != 2 or X.shape[1] != C:
+            raise ValueError(f"`frames` must have shape (F, {C}), got {describe(X)}")
+        F, J = X.shape[0], self.n_joints
+        R = np.broadcast_to(np.eye(3), (F, J, 3, 3)).copy()
+        t = np.zeros((F, J, 3))
+        for j, (ch, sl) in enumerate(zip(self.channels, self.channel_slices)):
+            vals = X[:, sl]
+            rot = [k for k, c in enumerate(ch) if c.endswith("rotation")]
+            for k, c in enumerate(ch):
+                if c.endswith("position"):
+                    t[:, j, "XYZ".index(c[0])] = vals[:, k]
+            if rot:
+                order = "".join(ch[k][0] for k in rot)
+                R[:, j] = euler_matrix(vals[:, rot], order)
+        return R, t
+
+    def clamp(self, frames) -> np.ndarray:
+        """Clamp rotation channels into the joint limits."""
+        X = np.array(frames, dtype=float)
+        if self.limits is None:
+            return X
+        for j, (ch, sl) in enumerate(zip(self.channels, self.channel_slices)):
+            rot = [k for k, c in enumerate(ch) if c.endswith("rotation")]
+            for n, k in enumerate(rot):
+                lo, hi = self.limits[j, n]
+                X[..., sl.start + k] = np.clip(X[..., sl.start + k], lo, hi)
+        return X
+
+
+_CHANNELS = {f"{a}{kind}" for a in "XYZ" for kind in ("position", "rotation")}
+
+
+def fk(skeleton: Skeleton, frames) -> tuple[np.ndarray, np.ndarray]:
+    """Forward kinematics of a joint tree by depth-first traversal from the root.
+
+    Every joint's world transform is its parent's world transform times its own local
+    transform (offset, then the rotation of its channels), computed in depth-first order
+    so that a parent is always done before its children. Vectorised over frames.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+    frames : array_like, shape (F, C) or (C,)
+        Channel values, one row per frame (as in a BVH MOTION block).
+
+    Returns
+    -------
+    R : ndarray, shape (F, J, 3, 3)
+        World rotation of every joint.
+    p : ndarray, shape (F, J, 3)
+        World position of every joint.
+
+    Examples
+    --------
+    >>> sk = Skeleton(["root", "tip"], [-1, 0], [[0, 0, 0], [1, 0, 0]],
+    ...               [("Zrotation",), ()])
+    >>> fk(sk, [[90.0]])[1][0].round(12)
+    array([[0., 0., 0.],
+           [0., 1., 0.]])
+    """
+    if not isinstance(skeleton, Skeleton):
+        raise TypeError(f"`skeleton` must be a Skeleton, got {describe(skeleton)}")
+    Rl, t = skeleton.local_transforms(frames)
+    F, J = Rl.shape[:2]
+    R = np.empty_like(Rl)
+    p = np.empty((F, J, 3))
+    for j in skeleton.depth_first_order():  # parents before children
+        par = skeleton.parents[j]
+        if par < 0:
+            p[:, j] = skeleton.offsets[j] + t[:, j]
+            R[:, j] = Rl[:, j]
+        else:
+            p[:, j] = p[:, par] + np.einsum("fab,b->fa", R[:, par], skeleton.offsets[j] + 0.0) \
+                + np.einsum("fab,fb->fa", R[:, par], t[:, j])
+            R[:, j] = R[:, par] @ Rl[:, j]
+    return R, p
