@@ -27,3 +27,17 @@ __all__ = [
     "METHODS", "IKResult", "ik_step", "jacobian", "jacobian_fd", "solve_jacobian",
     "ccd_steps", "is_straight", "solve_ccd", "solve_fabrik",
 ]
+
+from .skinning import (Binding, automatic_weights, bind, bone_distances, check_weights, dqs,
+                       dual_quaternion_to_transform, lbs, mesh_volume, rigid_weights,
+                       transform_to_dual_quaternion, translation)
+from .blendshapes import FaceIKResult, blend, blend_delta, delta_to_sum, face_ik
+from .meshes import ArmMesh, FaceModel, arm_mesh, arm_pose, face_model, radial_distance
+
+__all__ += [
+    "Binding", "automatic_weights", "bind", "bone_distances", "check_weights", "dqs",
+    "dual_quaternion_to_transform", "lbs", "mesh_volume", "rigid_weights",
+    "transform_to_dual_quaternion", "translation",
+    "FaceIKResult", "blend", "blend_delta", "delta_to_sum", "face_ik",
+    "ArmMesh", "FaceModel", "arm_mesh", "arm_pose", "face_model", "radial_distance",
+]
