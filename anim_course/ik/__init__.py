@@ -41,3 +41,8 @@ __all__ += [
     "FaceIKResult", "blend", "blend_delta", "delta_to_sum", "face_ik",
     "ArmMesh", "FaceModel", "arm_mesh", "arm_pose", "face_model", "radial_distance",
 ]
+
+from .bvh import WALK_PATH, Motion, load_walk, read_bvh, walk_cycle, write_bvh
+from . import mocap
+
+__all__ += ["WALK_PATH", "Motion", "load_walk", "read_bvh", "walk_cycle", "write_bvh", "mocap"]

@@ -403,11 +403,15 @@ class Skeleton:
 
     def depth_first_order(self) -> list[int]:
         """Joint indices in depth-first (pre-order) traversal from the root(s)."""
+        cached = getattr(self, "_order", None)
+        if cached is not None:
+            return cached
         order, stack = [], [int(r) for r in np.flatnonzero(self.parents == -1)][::-1]
         while stack:
             j = stack.pop()
             order.append(j)
             stack.extend(self.children(j)[::-1])
+        object.__setattr__(self, "_order", order)
         return order
 
     @property
@@ -430,8 +434,36 @@ class Skeleton:
             raise ValueError(f"no joint named {name!r}; joints are {self.names}") from None
 
     # -- channels to transforms ---------------------------------------------------------
+    def _channel_maps(self):
+        """Index maps from a frame row to the per-joint rotations and translations."""
+        cache = getattr(self, "_maps", None)
+        if cache is not None:
+            return cache
+        rot_cols, rot_joint, rot_slot, rot_axis = [], [], [], []
+        pos_cols, pos_joint, pos_axis = [], [], []
+        for j, (ch, sl) in enumerate(zip(self.channels, self.channel_slices)):
+            slot = 0
+            for k, c in enumerate(ch):
+                if c.endswith("rotation"):
+                    if slot >= 3:
+                        raise ValueError(f"joint {self.names[j]!r} has more than 3 rotation channels")
+                    rot_cols.append(sl.start + k)
+                    rot_joint.append(j)
+                    rot_slot.append(slot)
+                    rot_axis.append(_AXES[c[0]])
+                    slot += 1
+                else:
+                    pos_cols.append(sl.start + k)
+                    pos_joint.append(j)
+                    pos_axis.append("XYZ".index(c[0]))
+        maps = tuple(np.array(a, dtype=int) for a in
+                     (rot_cols, rot_joint, rot_slot, pos_cols, pos_joint, pos_axis))
+        maps = maps + (np.array(rot_axis, dtype=float).reshape(-1, 3),)
+        object.__setattr__(self, "_maps", maps)
+        return maps
+
     def local_transforms(self, frames) -> tuple[np.ndarray, np.ndarray]:
-        """Local rotations and root translations from channel values.
+        """Local rotations and translations from channel values.
 
         Parameters
         ----------
@@ -441,6 +473,7 @@ class Skeleton:
         Returns
         -------
         R : ndarray, shape (F, J, 3, 3)
+            Product of each joint's channel rotations in the order they are listed.
         t : ndarray, shape (F, J, 3)
             Translation channels (zero for joints without them).
         """
@@ -451,17 +484,25 @@ class Skeleton:
         if X.ndim != 2 or X.shape[1] != C:
             raise ValueError(f"`frames` must have shape (F, {C}), got {describe(X)}")
         F, J = X.shape[0], self.n_joints
-        R = np.broadcast_to(np.eye(3), (F, J, 3, 3)).copy()
+        rc, rj, rs, pc, pj, pa, axes = self._channel_maps()
+        # every rotation channel's elementary rotation at once, three slots per joint
+        E = np.broadcast_to(np.eye(3), (F, J, 3, 3, 3)).copy()
+        if rc.size:
+            a = np.deg2rad(X[:, rc])
+            c, s = np.cos(a), np.sin(a)
+            ax = np.argmax(axes, axis=1)  # 0, 1, 2 for X, Y, Z
+            for k, (i1, i2) in enumerate(((1, 2), (2, 0), (0, 1))):  # Rx, Ry, Rz
+                sel = ax == k
+                if sel.any():
+                    jj, ss = rj[sel], rs[sel]
+                    E[:, jj, ss, i1, i1] = c[:, sel]
+                    E[:, jj, ss, i2, i2] = c[:, sel]
+                    E[:, jj, ss, i1, i2] = -s[:, sel]
+                    E[:, jj, ss, i2, i1] = s[:, sel]
+        R = E[:, :, 0] @ E[:, :, 1] @ E[:, :, 2]
         t = np.zeros((F, J, 3))
-        for j, (ch, sl) in enumerate(zip(self.channels, self.channel_slices)):
-            vals = X[:, sl]
-            rot = [k for k, c in enumerate(ch) if c.endswith("rotation")]
-            for k, c in enumerate(ch):
-                if c.endswith("position"):
-                    t[:, j, "XYZ".index(c[0])] = vals[:, k]
-            if rot:
-                order = "".join(ch[k][0] for k in rot)
-                R[:, j] = euler_matrix(vals[:, rot], order)
+        if pc.size:
+            t[:, pj, pa] = X[:, pc]
         return R, t
 
     def clamp(self, frames) -> np.ndarray:
@@ -514,13 +555,13 @@ def fk(skeleton: Skeleton, frames) -> tuple[np.ndarray, np.ndarray]:
     F, J = Rl.shape[:2]
     R = np.empty_like(Rl)
     p = np.empty((F, J, 3))
+    local = (skeleton.offsets[None] + t)[..., None]  # offset (+ translation channels)
     for j in skeleton.depth_first_order():  # parents before children
         par = skeleton.parents[j]
         if par < 0:
-            p[:, j] = skeleton.offsets[j] + t[:, j]
+            p[:, j] = local[:, j, :, 0]
             R[:, j] = Rl[:, j]
         else:
-            p[:, j] = p[:, par] + np.einsum("fab,b->fa", R[:, par], skeleton.offsets[j] + 0.0) \
-                + np.einsum("fab,fb->fa", R[:, par], t[:, j])
+            p[:, j] = p[:, par] + (R[:, par] @ local[:, j])[..., 0]
             R[:, j] = R[:, par] @ Rl[:, j]
     return R, p
