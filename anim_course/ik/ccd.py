@@ -31,7 +31,7 @@ import numpy as np
 
 from .._checks import as_array, check_int, check_positive
 from .jacobian import IKResult, _check_chain, _check_target, _status
-from .skeleton import Chain, chain_frames, rotation_matrix
+from .skeleton import Chain, chain_fk, chain_frames
 
 __all__ = ["solve_ccd", "ccd_steps", "is_straight", "solve_fabrik"]
 
@@ -79,20 +79,32 @@ def is_straight(positions, target=None, angle_tol: float = 1e-6) -> bool:
 
 
 class _State:
-    """Joint angles plus the cached pose (complex positions for planar chains)."""
+    """Joint angles, the pose at the start of the sweep, and the end effector.
+
+    Within one sweep (last joint to root) turning joint ``k`` moves only the joints
+    after ``k``; the joint visited next, ``k − 1``, and the frames before it stay where
+    they were. So a sweep needs the joint positions once, at its start, and then only
+    tracks the end effector: each CCD move costs O(1).
+    """
 
     def __init__(self, chain: Chain, theta: np.ndarray):
         self.chain = chain
-        self.theta = theta.copy()
+        self.theta = np.array(theta, dtype=float)
         self.planar = chain.planar
+        if self.planar:
+            self._o = chain.offsets[:, 0] + 1j * chain.offsets[:, 1]
+            self._base = complex(chain.base[0], chain.base[1])
         self.refresh()
 
     def refresh(self):
-        R, p = chain_frames(self.chain, self.theta)
         if self.planar:
-            self.z = p[:, 0] + 1j * p[:, 1]
+            # p_{j+1} = p_j + e^{i(θ_0+…+θ_j)} o_j  (planar FK with complex numbers)
+            steps = np.exp(1j * np.cumsum(self.theta)) * self._o
+            self.z = np.concatenate([[self._base], self._base + np.cumsum(steps)])
+            self.e = complex(self.z[-1])
         else:
-            self.R, self.p = R, p
+            self.R, self.p = chain_frames(self.chain, self.theta)
+            self.e = self.p[-1].copy()
 
     def positions(self) -> np.ndarray:
         if self.planar:
@@ -101,15 +113,14 @@ class _State:
 
     def end(self) -> np.ndarray:
         if self.planar:
-            e = self.z[-1]
-            return np.array([e.real, e.imag])
-        return self.p[-1].copy()
+            return np.array([self.e.real, self.e.imag])
+        return self.e.copy()
 
     def rotate_joint(self, j: int, target, limits) -> float:
-        """One CCD move at joint j; returns the rotation applied (radians)."""
+        """One CCD move at joint j (valid while sweeping downwards); returns the angle."""
         if self.planar:
-            zj = self.z[j]
-            u = self.z[-1] - zj  # joint → end effector
+            zj = complex(self.z[j])
+            u = self.e - zj  # joint → end effector
             v = complex(target[0], target[1]) - zj  # joint → target
             if abs(u) < 1e-12 or abs(v) < 1e-12:
                 return 0.0
@@ -117,7 +128,7 @@ class _State:
         else:
             w = (self.R[j - 1] @ self.chain.axes[j]) if j > 0 else self.chain.axes[0]
             pj = self.p[j]
-            u = self.p[-1] - pj
+            u = self.e - pj
             v = target - pj
             u = u - (u @ w) * w  # project onto the plane of rotation of the hinge
             v = v - (v @ w) * w
@@ -132,11 +143,11 @@ class _State:
             return 0.0
         self.theta[j] = new
         if self.planar:
-            self.z[j + 1:] = zj + (self.z[j + 1:] - zj) * cmath.exp(1j * delta)
-        else:
-            Q = rotation_matrix(w, delta)
-            self.p[j + 1:] = pj + (self.p[j + 1:] - pj) @ Q.T
-            self.R[j:] = Q @ self.R[j:]
+            self.e = zj + (self.e - zj) * cmath.exp(1j * delta)
+        else:  # Rodrigues on the effector only
+            r = self.e - pj
+            c, s_ = math.cos(delta), math.sin(delta)
+            self.e = pj + r * c + np.cross(w, r) * s_ + w * (w @ r) * (1 - c)
         return delta
 
 
@@ -179,7 +190,8 @@ def ccd_steps(chain: Chain, theta0, target, n_iter: int = 1, limits=None,
             _perturb(state, lim, eps)
         for j in range(chain.m - 1, -1, -1):  # from the last bone to the root
             state.rotate_joint(j, target, lim)
-            yield state.theta.copy(), j, state.positions()
+            yield state.theta.copy(), j, chain_fk(chain, state.theta)
+        state.refresh()
 
 
 def solve_ccd(
@@ -251,12 +263,18 @@ def solve_ccd(
     k = 0
     m = chain.m
     reachable = np.linalg.norm(target - chain.base[: chain.dim]) < chain.reach
+    moved = 0.0
     while k < max_iter and errors[-1] > tol:
-        if fix_straight and reachable and is_straight(state.positions(), target):
+        # a sweep that turned nothing while the target is not reached: the chain may be
+        # straight with the target on its line (checked before the first sweep too)
+        if fix_straight and reachable and moved < 1e-9 and \
+                is_straight(state.positions(), target):
             _perturb(state, lim, eps)  # the straight-chain fix
             perturbations += 1
+        moved = 0.0
         for j in range(m - 1, -1, -1):  # from the last bone to the root
-            state.rotate_joint(j, target, lim)
+            moved += abs(state.rotate_joint(j, target, lim))
+        state.refresh()  # the joint positions for the next sweep
         errors.append(float(np.linalg.norm(state.end() - target)))
         hist.append(state.theta.copy())
         k += 1

@@ -178,7 +178,9 @@ def ik_step(J: np.ndarray, V: np.ndarray, method: str = "dls", lam: float = 0.1,
     -------
     theta_dot : ndarray, shape (m,)
     singular : bool
-        J was numerically singular (``"inverse"`` then falls back to least squares).
+        J was numerically singular (``"inverse"`` then falls back to least squares;
+        checked for ``"inverse"`` and ``"pinv"``, and for ``"transpose"`` when
+        ``J Jᵀ V = 0``; ``"dls"`` needs no check).
 
     Examples
     --------
@@ -186,27 +188,30 @@ def ik_step(J: np.ndarray, V: np.ndarray, method: str = "dls", lam: float = 0.1,
     array([1., 2.])
     """
     n, m = J.shape
-    s = np.linalg.svd(J, compute_uv=False)
-    singular = bool(s.size == 0 or s[-1] <= rcond * max(s[0], 1e-300))
+
+    def is_singular():
+        s = np.linalg.svd(J, compute_uv=False)
+        return bool(s.size == 0 or s[-1] <= rcond * max(s[0], 1e-300))
+
     if method == "inverse":
         if n != m:
             raise ValueError(
                 f"`method`='inverse' needs a square Jacobian, got {n}×{m}: use 'pinv' or 'dls'"
             )
-        if singular:
+        if is_singular():
             return np.linalg.lstsq(J, V, rcond=rcond)[0], True
         return np.linalg.solve(J, V), False  # θ̇ = J⁻¹ V
     if method == "pinv":
-        return np.linalg.pinv(J, rcond=rcond) @ V, singular  # θ̇ = J⁺ V
+        return np.linalg.pinv(J, rcond=rcond) @ V, is_singular()  # θ̇ = J⁺ V
     if method == "transpose":
         g = J.T @ V  # θ̇ = α Jᵀ V
         JJg = J @ g
         den = float(JJg @ JJg)
         alpha = float(V @ JJg) / den if den > 0 else 0.0
-        return alpha * g, singular
+        return alpha * g, den == 0.0
     if method == "dls":
         A = J @ J.T + lam**2 * np.eye(n)  # θ̇ = Jᵀ (J Jᵀ + λ² I)⁻¹ V
-        return J.T @ np.linalg.solve(A, V), singular
+        return J.T @ np.linalg.solve(A, V), False
     raise ValueError(f"`method` must be one of {METHODS}; got {method!r}")
 
 

@@ -83,7 +83,7 @@ def check_weights(weights, n_vertices: int, n_bones: int, atol: float = 1e-6) ->
     array([[0.25, 0.75]])
     """
     W = as_array(weights, "weights", shape=(n_vertices, n_bones))
-    if np.any(W < 0):
+    if W.min() < 0:
         v = int(np.argwhere(W < 0)[0, 0])
         raise ValueError(f"`weights` must be non-negative (ω_i ≥ 0); vertex {v} has {W[v]}")
     s = W.sum(axis=1)
@@ -143,7 +143,8 @@ def lbs(rest_vertices, weights, rest_transforms, pose_transforms) -> np.ndarray:
     K = _skin_matrices(rest_transforms, pose_transforms)
     W = check_weights(weights, P.shape[0], K.shape[0])
     # Σ_i ω_i (B_i M_i⁻¹): blend the 3×4 matrices once per vertex, then apply to P
-    A = (W @ K[:, :3, :].reshape(K.shape[0], 12)).reshape(-1, 3, 4)
+    # (einsum, not BLAS: with an inner size of B = 4, threaded matmul only adds overhead)
+    A = np.einsum("nb,bk->nk", W, K[:, :3, :].reshape(K.shape[0], 12)).reshape(-1, 3, 4)
     return np.einsum("nab,nb->na", A[:, :, :3], P) + A[:, :, 3]
 
 
@@ -257,7 +258,7 @@ def dqs(rest_vertices, weights, rest_transforms, pose_transforms) -> np.ndarray:
     Q = transform_to_dual_quaternion(K)  # (B, 8)
     pivot = np.argmax(W, axis=1)
     s = np.where(Q[:, :4] @ Q[:, :4].T >= 0, 1.0, -1.0)[pivot]  # antipodality (N, B)
-    b = (W * s) @ Q  # b = Σ ω_i s_i q_i
+    b = np.einsum("nb,bk->nk", W * s, Q)  # b = Σ ω_i s_i q_i
     T = dual_quaternion_to_transform(b)
     return np.einsum("nab,nb->na", T[:, :3, :3], P) + T[:, :3, 3]
 
