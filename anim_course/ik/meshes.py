@@ -172,12 +172,29 @@ class FaceModel:
     faces : ndarray of int (T, 3)
     landmarks : dict of str to int
         Named control vertices (mouth corners, chin, brows, eyelids, …).
+    features : dict of str to (ndarray (k,) of int, ndarray (k, 3))
+        Feature curves (lips, eyes, brows, nose) embedded in the mesh: the triangle and
+        barycentric coordinates of every curve point, so the curves follow any blend.
     """
 
     names: list
     shapes: np.ndarray
     faces: np.ndarray
     landmarks: dict
+    features: dict = field(default_factory=dict)
+
+    def curves(self, S) -> dict:
+        """The feature curves on a face ``S`` (n, 3): name → points (k, 3).
+
+        Examples
+        --------
+        >>> face = face_model(spacing=0.2)
+        >>> face.curves(face.neutral)["upper_lip"].shape[1]
+        3
+        """
+        S = np.asarray(S, dtype=float)
+        return {k: np.einsum("kc,kcd->kd", bary, S[self.faces[tri]])
+                for k, (tri, bary) in self.features.items()}
 
     @property
     def neutral(self) -> np.ndarray:
@@ -227,7 +244,8 @@ def face_model(spacing: float = 0.07) -> FaceModel:
     tri = Delaunay(xy).simplices
     # orient triangles to face +z
     e = np.cross(neutral[tri[:, 1]] - neutral[tri[:, 0]], neutral[tri[:, 2]] - neutral[tri[:, 0]])
-    tri = np.where((e[:, 2] < 0)[:, None], tri[:, [0, 2, 1]], tri)
+    flip = e[:, 2] < 0
+    tri = np.where(flip[:, None], tri[:, [0, 2, 1]], tri)
 
     mouth_y, corner_x = -0.55, 0.32
     gl, gr = _gauss(xy, (corner_x, mouth_y), 0.14), _gauss(xy, (-corner_x, mouth_y), 0.14)
@@ -235,7 +253,7 @@ def face_model(spacing: float = 0.07) -> FaceModel:
     smile[:, 0] = 0.06 * (gl - gr)
     smile[:, 1] = 0.12 * (gl + gr)
     smile[:, 2] = 0.03 * (gl + gr)
-    below = np.clip((mouth_y - xy[:, 1]) / 0.25, 0.0, 1.0)
+    below = np.clip((mouth_y - 0.01 - xy[:, 1]) / 0.12, 0.0, 1.0)
     below = below * below * (3 - 2 * below)  # smoothstep: the jaw moves, the rest stays
     jaw = np.zeros_like(neutral)
     jaw[:, 1] = -0.28 * below * (1 - 0.4 * (xy[:, 0] / a) ** 2)
@@ -263,5 +281,29 @@ def face_model(spacing: float = 0.07) -> FaceModel:
         "eyelid_left": nearest((0.4, 0.38)),
         "eyelid_right": nearest((-0.4, 0.38)),
     }
+    # feature curves, embedded by barycentric coordinates in the neutral face's triangles
+    t = np.linspace(0.0, np.pi, 15)
+    ring = np.linspace(0.0, 2 * np.pi, 25)
+    curves = {
+        "upper_lip": np.stack([corner_x * np.cos(t), mouth_y + 0.025 * np.sin(t)], 1),
+        "lower_lip": np.stack([corner_x * np.cos(t), mouth_y - 0.08 * np.sin(t)], 1),
+        "nose": np.array([[-0.08, -0.12], [0.0, -0.16], [0.08, -0.12]]),
+    }
+    for side, sx in (("left", 1.0), ("right", -1.0)):
+        curves[f"eye_{side}"] = np.stack([sx * 0.4 + 0.13 * np.cos(ring),
+                                          0.33 + 0.055 * np.sin(ring)], 1)
+        curves[f"brow_{side}"] = np.stack([sx * (0.4 + 0.2 * np.cos(t)),
+                                           0.55 + 0.07 * np.sin(t)], 1)
+    dl = Delaunay(xy)
+    features = {}
+    for name, pts in curves.items():
+        simp = dl.find_simplex(pts)
+        T = dl.transform[simp]
+        b2 = np.einsum("kij,kj->ki", T[:, :2], pts - T[:, 2])
+        bary = np.column_stack([b2, 1 - b2.sum(axis=1)])
+        # triangles flipped to face +z had vertices 1 and 2 swapped: swap their weights
+        flipped = flip[simp]
+        bary[flipped] = bary[flipped][:, [0, 2, 1]]
+        features[name] = (simp, bary)
     return FaceModel(["neutral", "smile", "jaw_open", "brow_raise", "blink"], shapes,
-                     tri.astype(int), landmarks)
+                     tri.astype(int), landmarks, features)

@@ -1,0 +1,635 @@
+"""Interactive panels of notebook 05_ik (the only ik module that imports display code).
+
+Every explorer here is a :class:`anim_course.ui.Explorer` (sliders → ``update`` →
+figures redrawn in place → a diagnostics readout); every one also has a kernel-free form
+(a static figure or a :func:`anim_course.ui.animation_html` animation) for static viewers.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import ipywidgets as widgets
+import matplotlib
+from matplotlib.figure import Figure
+
+from .. import ui
+from .blendshapes import blend, delta_to_sum, face_ik
+from .ccd import ccd_steps, solve_ccd, solve_fabrik
+from .jacobian import jacobian, solve_jacobian
+from .meshes import arm_pose, radial_distance
+from .skeleton import Chain, chain_fk, planar_chain
+from .skinning import mesh_volume
+
+__all__ = [
+    "draw_chain", "fk_explorer", "ik_explorer", "CCDStepper", "ccd_sweep_figure",
+    "ccd_animation", "straight_chain_figure", "walk_figure", "walk_animation", "walk_explorer",
+    "mocap_figure", "skinning_explorer", "skinning_figure", "face_explorer",
+    "face_ik_explorer", "face_figure",
+]
+
+COLORS = {"jacobian": "#1f77b4", "ccd": "#d62728", "fabrik": "#2ca02c", "target": "#ff7f0e"}
+
+
+def _fig(nrows=1, ncols=1, figsize=(6, 4), **kw):
+    with matplotlib.rc_context(ui.STYLE):
+        fig = Figure(figsize=figsize, layout="constrained")
+        axes = fig.subplots(nrows, ncols, **kw)
+    return fig, axes
+
+
+# ---------------------------------------------------------------------------------------
+# Planar chains
+# ---------------------------------------------------------------------------------------
+
+
+class _ArmArtist:
+    """Bones, joints and the end effector of a planar chain, updated in place."""
+
+    def __init__(self, ax, chain: Chain, color="#1f77b4", label=None):
+        P = chain_fk(chain, np.zeros(chain.m))
+        (self.bones,) = ax.plot(P[:, 0], P[:, 1], "-", color=color, lw=3, label=label,
+                                solid_capstyle="round")
+        (self.joints,) = ax.plot(P[:-1, 0], P[:-1, 1], "o", color="white", mec=color, mew=1.5,
+                                 ms=6)
+        (self.end,) = ax.plot(P[-1:, 0], P[-1:, 1], "s", color=color, ms=6)
+
+    def set(self, P):
+        self.bones.set_data(P[:, 0], P[:, 1])
+        self.joints.set_data(P[:-1, 0], P[:-1, 1])
+        self.end.set_data(P[-1:, 0], P[-1:, 1])
+
+
+def _arm_axes(ax, chain: Chain, title=""):
+    R = chain.reach * 1.1
+    ax.set_xlim(chain.base[0] - R, chain.base[0] + R)
+    ax.set_ylim(chain.base[1] - R, chain.base[1] + R)
+    ax.set_aspect("equal")
+    ax.add_patch(matplotlib.patches.Circle(chain.base[:2], chain.reach, fill=False, ls=":",
+                                           color="0.6"))
+    if title:
+        ax.set_title(title)
+
+
+def draw_chain(ax, chain: Chain, theta, color="#1f77b4", label=None):
+    """Draw a planar chain at ``theta`` on ``ax`` (static figures)."""
+    art = _ArmArtist(ax, chain, color, label)
+    art.set(chain_fk(chain, theta))
+    return art
+
+
+def fk_explorer(lengths=(1.0, 0.8, 0.6)) -> ui.Explorer:
+    """FK of a planar arm with one slider per joint angle (正向运动学).
+
+    The readout shows the end effector ``P = f(θ)`` and the Jacobian's singular values
+    (one goes to 0 as the arm straightens: a singular pose).
+    """
+    chain = planar_chain(lengths)
+    panel, ax = ui.figure_panel(figsize=(4.6, 4.2))
+    _arm_axes(ax, chain, "forward kinematics P = f(θ)")
+    arm = _ArmArtist(ax, chain)
+    trail, = ax.plot([], [], ".", color="0.7", ms=3)
+    hist = []
+
+    def update(**th):
+        theta = np.array([th[f"theta{j + 1}"] for j in range(chain.m)])
+        P = chain_fk(chain, theta)
+        arm.set(P)
+        hist.append(P[-1])
+        del hist[:-200]
+        H = np.array(hist)
+        trail.set_data(H[:, 0], H[:, 1])
+        s = np.linalg.svd(jacobian(chain, theta), compute_uv=False)
+        return {"P": np.round(P[-1], 3).tolist(), "σ(J)": np.round(s, 3).tolist(),
+                **({"warning": "near-singular pose (arm almost straight)"} if s[-1] < 0.05 else {})}
+
+    controls = {f"theta{j + 1}": ui.slider(f"θ{j + 1}", -np.pi, np.pi, 0.01, [0.5, 0.6, 0.4][j % 3])
+                for j in range(chain.m)}
+    return ui.Explorer(update, controls, panel)
+
+
+def _solve_all(chain, theta0, target, method, lam, max_iter=100):
+    return {
+        "jacobian": solve_jacobian(chain, theta0, target, method, lam=lam, max_iter=max_iter),
+        "ccd": solve_ccd(chain, theta0, target, max_iter=max_iter),
+        "fabrik": solve_fabrik(chain, theta0, target, max_iter=max_iter),
+    }
+
+
+def ik_explorer(lengths=(1.0, 0.8, 0.6, 0.4), theta0=None) -> ui.Explorer:
+    """Jacobian IK vs CCD vs FABRIK for a target moved with sliders, with error curves."""
+    chain = planar_chain(lengths)
+    theta0 = np.full(chain.m, 0.3) if theta0 is None else np.asarray(theta0, float)
+    panel, axes = ui.figure_panel(1, 4, figsize=(13, 3.4))
+    arms, tmarks = {}, []
+    names = {"jacobian": "Jacobian", "ccd": "CCD", "fabrik": "FABRIK"}
+    for ax, key in zip(axes[:3], names):
+        _arm_axes(ax, chain, names[key])
+        ghost = draw_chain(ax, chain, theta0, color="0.8")
+        ghost.bones.set_lw(1.5)
+        arms[key] = _ArmArtist(ax, chain, COLORS[key])
+        tmarks.append(ax.plot([], [], "*", color=COLORS["target"], ms=14)[0])
+    axe = axes[3]
+    axe.set_yscale("log")
+    axe.set_xlabel("iteration k")
+    axe.set_title("error |P_target − f(θ_k)|")
+    curves = {k: axe.plot([1], [1], "-o", ms=2.5, color=COLORS[k], label=names[k])[0]
+              for k in names}
+    axe.axhline(1e-4 * chain.reach, color="0.5", ls="--", lw=1)
+    axe.legend(fontsize=8, loc="upper right")
+
+    def update(x, y, method, lam):
+        target = np.array([x, y])
+        res = _solve_all(chain, theta0, target, method, lam)
+        for key, r in res.items():
+            arms[key].set(chain_fk(chain, r.theta))
+            curves[key].set_data(np.arange(r.errors.size), np.maximum(r.errors, 1e-12))
+        for m in tmarks:
+            m.set_data([x], [y])
+        kmax = max(r.errors.size for r in res.values())
+        axe.set_xlim(-0.5, max(kmax, 5) - 0.5)
+        lo = min(r.errors.min() for r in res.values())
+        axe.set_ylim(max(min(lo, 1e-5), 1e-12) / 2, 2 * max(r.errors[0] for r in res.values()) + 1e-9)
+        arms_name = {"jacobian": method}
+        out = {f"{arms_name.get(k, k)}": f"{r.status}, {r.iterations} it" for k, r in res.items()}
+        if any(r.status == "out of reach" for r in res.values()):
+            out["warning"] = "target out of reach: every solver points the arm at it"
+        return out
+
+    controls = {
+        "x": ui.slider("target x", -3, 3, 0.05, 1.2),
+        "y": ui.slider("target y", -3, 3, 0.05, 1.3),
+        "method": ui.dropdown("Jacobian method", ["dls", "pinv", "transpose"], "dls"),
+        "lam": ui.slider("λ (DLS)", 0.01, 1.0, 0.01, 0.1),
+    }
+    return ui.Explorer(update, controls, panel,
+                       titles=None)
+
+
+class CCDStepper:
+    """Watch CCD converge one bone at a time: Step (one joint), Sweep (all joints), Reset.
+
+    The joint just turned is ringed; dashed lines go from it to the end effector and to
+    the target (CCD makes them coincide).
+    """
+
+    def __init__(self, lengths=(1.0, 0.8, 0.6, 0.4), theta0=None, target=(0.6, 1.4)):
+        self.chain = planar_chain(lengths)
+        self.theta0 = np.full(self.chain.m, 0.25) if theta0 is None else np.asarray(theta0, float)
+        self.target = np.asarray(target, float)
+        self.panel, (self.ax, self.axe) = ui.figure_panel(1, 2, figsize=(9, 4))
+        _arm_axes(self.ax, self.chain, "CCD, one joint at a time")
+        self.arm = _ArmArtist(self.ax, self.chain, COLORS["ccd"])
+        self.ax.plot(*self.target, "*", color=COLORS["target"], ms=14)
+        (self.to_end,) = self.ax.plot([], [], "--", color=COLORS["ccd"], lw=1)
+        (self.to_target,) = self.ax.plot([], [], "--", color=COLORS["target"], lw=1)
+        (self.ring,) = self.ax.plot([], [], "o", ms=16, mfc="none", mec="k", mew=1.5)
+        self.axe.set_yscale("log")
+        self.axe.set_xlabel("single-joint moves")
+        self.axe.set_title("error after each move")
+        (self.curve,) = self.axe.plot([], [], "-o", color=COLORS["ccd"], ms=3)
+        self.readout = ui.Readout()
+        b_step = widgets.Button(description="Step (one bone)", icon="step-forward")
+        b_sweep = widgets.Button(description="Sweep (all bones)", icon="forward")
+        b_reset = widgets.Button(description="Reset", icon="undo")
+        b_step.on_click(lambda _b: self.step())
+        b_sweep.on_click(lambda _b: self.step(self.chain.m))
+        b_reset.on_click(lambda _b: self.reset())
+        self.widget = widgets.VBox([widgets.HBox([b_step, b_sweep, b_reset]), self.panel.widget,
+                                    self.readout.widget])
+        self.reset()
+
+    def reset(self):
+        self._gen = ccd_steps(self.chain, self.theta0, self.target, n_iter=10_000)
+        self.theta = self.theta0.copy()
+        self.moves = 0
+        P = chain_fk(self.chain, self.theta)
+        self.errors = [float(np.linalg.norm(P[-1] - self.target))]
+        self._draw(P, None)
+
+    def step(self, n: int = 1):
+        """Make ``n`` single-joint CCD moves."""
+        for _ in range(n):
+            self.theta, j, P = next(self._gen)
+            self.moves += 1
+            self.errors.append(float(np.linalg.norm(P[-1] - self.target)))
+        self._draw(P, j)
+        return self.errors[-1]
+
+    def _draw(self, P, j):
+        self.arm.set(P)
+        if j is None:
+            for a in (self.to_end, self.to_target, self.ring):
+                a.set_data([], [])
+        else:
+            self.to_end.set_data([P[j, 0], P[-1, 0]], [P[j, 1], P[-1, 1]])
+            self.to_target.set_data([P[j, 0], self.target[0]], [P[j, 1], self.target[1]])
+            self.ring.set_data([P[j, 0]], [P[j, 1]])
+        e = np.maximum(self.errors, 1e-12)
+        self.curve.set_data(np.arange(e.size), e)
+        self.axe.set_xlim(-0.5, max(e.size, 8) - 0.5)
+        self.axe.set_ylim(min(e.min(), 1e-3) / 2, e.max() * 2)
+        self.panel.refresh()
+        sweep = self.moves // self.chain.m
+        self.readout.update({"moves": self.moves, "full sweeps": sweep,
+                             "joint just turned": "—" if j is None else j + 1,
+                             "error": self.errors[-1]})
+
+    def _ipython_display_(self):
+        from IPython.display import Image, display
+
+        if ui.is_static():
+            display(Image(data=self.panel.png()))
+        else:
+            display(self.widget)
+
+
+def ccd_sweep_figure(lengths=(1.0, 0.8, 0.6, 0.4), theta0=None, target=(0.6, 1.4)) -> Figure:
+    """Kernel-free: the first sweep of CCD, one panel per joint move (last bone first)."""
+    chain = planar_chain(lengths)
+    theta0 = np.full(chain.m, 0.25) if theta0 is None else np.asarray(theta0, float)
+    t = np.asarray(target, float)
+    steps = list(ccd_steps(chain, theta0, t, n_iter=1))
+    fig, axes = _fig(1, chain.m + 1, figsize=(2.6 * (chain.m + 1), 2.8))
+    for k, ax in enumerate(axes):
+        _arm_axes(ax, chain)
+        ax.plot(*t, "*", color=COLORS["target"], ms=11)
+        if k == 0:
+            draw_chain(ax, chain, theta0, COLORS["ccd"])
+            ax.set_title("start")
+            continue
+        th, j, P = steps[k - 1]
+        draw_chain(ax, chain, th, COLORS["ccd"])
+        ax.plot([P[j, 0], t[0]], [P[j, 1], t[1]], "--", color=COLORS["target"], lw=1)
+        ax.plot(P[j, 0], P[j, 1], "o", ms=13, mfc="none", mec="k")
+        ax.set_title(f"move {k}: joint {j + 1}")
+        ax.set_xticks([])
+        ax.set_yticks([])
+    return fig
+
+
+def ccd_animation(lengths=(1.0, 0.8, 0.6, 0.4), theta0=None, target=(0.6, 1.4), sweeps=4):
+    """Kernel-free animation of CCD, one joint move per frame."""
+    chain = planar_chain(lengths)
+    theta0 = np.full(chain.m, 0.25) if theta0 is None else np.asarray(theta0, float)
+    t = np.asarray(target, float)
+    steps = [(theta0, None, chain_fk(chain, theta0))] + list(ccd_steps(chain, theta0, t, sweeps))
+    fig, ax = _fig(figsize=(3.6, 3.6))
+    _arm_axes(ax, chain)
+    ax.plot(*t, "*", color=COLORS["target"], ms=12)
+    arm = _ArmArtist(ax, chain, COLORS["ccd"])
+    (ring,) = ax.plot([], [], "o", ms=14, mfc="none", mec="k")
+    title = ax.set_title("")
+
+    def draw(i):
+        th, j, P = steps[i]
+        arm.set(P)
+        ring.set_data(([P[j, 0]], [P[j, 1]]) if j is not None else ([], []))
+        title.set_text(f"move {i}" + ("" if j is None else f" (joint {j + 1})"))
+
+    return ui.animation_html(fig, draw, len(steps), interval=250, max_frames=60)
+
+
+def straight_chain_figure(lengths=(1.0, 1.0, 1.0, 1.0), target=(2.5, 0.0)) -> tuple:
+    """The singular straight chain: CCD without and with the fix, and the Jacobian methods.
+
+    Returns ``(fig, results)``.
+    """
+    chain = planar_chain(lengths)
+    theta0 = np.zeros(chain.m)
+    t = np.asarray(target, float)
+    res = {
+        "CCD, no fix": solve_ccd(chain, theta0, t, fix_straight=False),
+        "CCD + small rotation": solve_ccd(chain, theta0, t),
+        "Jacobian transpose": solve_jacobian(chain, theta0, t, "transpose"),
+        "DLS": solve_jacobian(chain, theta0, t, "dls"),
+    }
+    fig, axes = _fig(1, 5, figsize=(15, 3.2))
+    cols = ["#d62728", "#2ca02c", "#1f77b4", "#9467bd"]
+    for ax, (name, r), c in zip(axes[:4], res.items(), cols):
+        _arm_axes(ax, chain, name)
+        draw_chain(ax, chain, theta0, "0.8")
+        draw_chain(ax, chain, r.theta, c)
+        ax.plot(*t, "*", color=COLORS["target"], ms=13)
+        ax.set_xlabel(r.status)
+    ax = axes[4]
+    for (name, r), c in zip(res.items(), cols):
+        ax.semilogy(np.maximum(r.errors, 1e-12), "-o", ms=2.5, color=c, label=name)
+    ax.set_xlabel("iteration")
+    ax.set_title("error")
+    ax.legend(fontsize=7)
+    return fig, res
+
+
+# ---------------------------------------------------------------------------------------
+# BVH playback and mocap
+# ---------------------------------------------------------------------------------------
+
+
+def _skeleton_segments(sk):
+    return [(int(sk.parents[j]), j) for j in range(sk.n_joints) if sk.parents[j] >= 0]
+
+
+def walk_figure(motion, frames=(0, 10, 20, 30)) -> Figure:
+    """Kernel-free: a few frames of a BVH motion side by side (3D)."""
+    P = motion.positions()
+    fig = Figure(figsize=(3 * len(frames), 3.4), layout="constrained")
+    segs = _skeleton_segments(motion.skeleton)
+    for k, f in enumerate(frames):
+        ax = fig.add_subplot(1, len(frames), k + 1, projection="3d")
+        _draw_skeleton3d(ax, P, f, segs)
+        ax.set_title(f"frame {f}")
+    return fig
+
+
+def _draw_skeleton3d(ax, P, f, segs, lines=None):
+    # BVH is y-up: show (x, z, y) so the figure stands on matplotlib's z axis
+    X, Y, Z = P[f, :, 0], P[f, :, 2], P[f, :, 1]
+    if lines is None:
+        lines = [ax.plot([X[a], X[b]], [Y[a], Y[b]], [Z[a], Z[b]], "-", color="#1f77b4", lw=2)[0]
+                 for a, b in segs]
+        allP = P.reshape(-1, 3)
+        c = allP.mean(axis=0)
+        r = 0.55 * np.ptp(allP, axis=0).max()
+        ax.set_xlim(c[0] - r, c[0] + r)
+        ax.set_ylim(c[2] - r, c[2] + r)
+        ax.set_zlim(0, 2 * r)
+        ax.set_xlabel("x")
+        ax.set_ylabel("z (forward)")
+        ax.set_zlabel("y (up)")
+        ax.view_init(elev=12, azim=-60)
+        return lines
+    for ln, (a, b) in zip(lines, segs):
+        ln.set_data_3d([X[a], X[b]], [Y[a], Y[b]], [Z[a], Z[b]])
+    return lines
+
+
+def walk_animation(motion, max_frames: int = 40):
+    """Kernel-free playback of a BVH motion (3D, matplotlib)."""
+    P = motion.positions()
+    segs = _skeleton_segments(motion.skeleton)
+    fig = Figure(figsize=(4.2, 4.2), layout="constrained")
+    ax = fig.add_subplot(projection="3d")
+    lines = _draw_skeleton3d(ax, P, 0, segs)
+
+    def draw(i):
+        _draw_skeleton3d(ax, P, i, segs, lines)
+
+    return ui.animation_html(fig, draw, motion.n_frames, interval=1000 * motion.frame_time,
+                             max_frames=max_frames)
+
+
+def walk_explorer(motion) -> ui.Explorer:
+    """Scrub a BVH motion with a Play button; the readout shows the hip height and speed."""
+    P = motion.positions()
+    segs = _skeleton_segments(motion.skeleton)
+    panel = ui.FigurePanel(Figure(figsize=(4.4, 4.2), layout="constrained"))
+    ax = panel.fig.add_subplot(projection="3d")
+    lines = _draw_skeleton3d(ax, P, 0, segs)
+    box, frame = ui.player(motion.n_frames, interval=int(1000 * motion.frame_time))
+
+    def update(frame):
+        _draw_skeleton3d(ax, P, frame, segs, lines)
+        return {"frame": frame, "t (s)": round(frame * motion.frame_time, 3),
+                "hip height": round(float(P[frame, 0, 1]), 2)}
+
+    return ui.Explorer(update, {"frame": frame}, panel, extra=[box.children[0]])
+
+
+def mocap_figure(res, frame: int = 10, channel: str = "LeftLeg") -> Figure:
+    """The five stages of the mocap pipeline, one panel each."""
+    sk = res.motion.skeleton
+    fig = Figure(figsize=(15, 3.6), layout="constrained")
+    # 1 calibration: camera centres around the capture volume (top view)
+    ax = fig.add_subplot(1, 5, 1)
+    for c, P in enumerate(res.cameras):
+        centre = -np.linalg.solve(P[:, :3], P[:, 3])
+        look = P[2, :3]  # the optical axis: third row of K R is the third row of R
+        ax.plot(centre[0], centre[2], "s", color="k")
+        ax.annotate(f"cam {c + 1}", (centre[0], centre[2]), fontsize=7, xytext=(3, 3),
+                    textcoords="offset points")
+        ax.arrow(centre[0], centre[2], 80 * look[0] / np.linalg.norm(look[[0, 2]]),
+                 80 * look[2] / np.linalg.norm(look[[0, 2]]), width=4, color="0.5")
+    M = res.true_markers[frame]
+    ax.plot(M[:, 0], M[:, 2], ".", color=COLORS["target"])
+    ax.set_aspect("equal")
+    ax.set_title("1 calibration")
+    ax.set_xlabel("x")
+    ax.set_ylabel("z")
+    # 2 capture: what camera 1 and 2 see
+    ax = fig.add_subplot(1, 5, 2)
+    for c, mk in zip(range(min(2, res.images.shape[0])), ("o", "^")):
+        uv = res.images[c, frame]
+        ax.plot(uv[:, 0], uv[:, 1], mk, ms=3, label=f"cam {c + 1}")
+    ax.set_xlim(0, 640)
+    ax.set_ylim(480, 0)
+    ax.set_aspect("equal")
+    ax.legend(fontsize=7)
+    ax.set_title("2 capture: 2D images")
+    # 3 reconstruction error per frame
+    ax = fig.add_subplot(1, 5, 3)
+    err = np.linalg.norm(res.reconstructed - res.true_markers, axis=2)
+    ax.plot(err.mean(axis=1), label="triangulated")
+    ax.plot(np.linalg.norm(res.markers - res.true_markers, axis=2).mean(axis=1), label="marker jitter")
+    ax.set_xlabel("frame")
+    ax.set_ylabel("mean error")
+    ax.legend(fontsize=7)
+    ax.set_title("3 3D reconstruction")
+    # 4 fit: the skeleton on the reconstructed markers (side view)
+    from .skeleton import fk
+
+    ax = fig.add_subplot(1, 5, 4)
+    Pf = fk(sk, res.fitted[frame])[1][0]
+    for a, b in _skeleton_segments(sk):
+        ax.plot([Pf[a, 2], Pf[b, 2]], [Pf[a, 1], Pf[b, 1]], "-", color=COLORS["jacobian"], lw=2)
+    X = res.reconstructed[frame]
+    ax.plot(X[:, 2], X[:, 1], ".", color=COLORS["target"], label="markers")
+    ax.set_aspect("equal")
+    ax.set_title("4 fitting to the skeleton")
+    ax.legend(fontsize=7)
+    # 5 post-processing: one channel curve
+    ax = fig.add_subplot(1, 5, 5)
+    j = sk.index(channel)
+    col = sk.channel_slices[j].start + 1  # the x rotation (knee bend)
+    ax.plot(res.motion.frames[:, col], "k-", lw=1, label="truth")
+    ax.plot(res.fitted[:, col], ".", color=COLORS["ccd"], ms=4, label="fitted")
+    ax.plot(res.filtered[:, col], "-", color=COLORS["fabrik"], label="filtered")
+    ax.set_xlabel("frame")
+    ax.set_ylabel(f"{channel} Xrotation (°)")
+    ax.legend(fontsize=7)
+    ax.set_title("5 post-processing")
+    return fig
+
+
+# ---------------------------------------------------------------------------------------
+# Skinning
+# ---------------------------------------------------------------------------------------
+
+
+def _pv_faces(F):
+    return np.hstack([np.full((F.shape[0], 1), 3), F]).ravel()
+
+
+def skinning_explorer(arm, binding, window_size=(380, 300)) -> ui.Explorer:
+    """LBS vs DQS on the arm: elbow bend and forearm twist sliders, volume readout."""
+    import pyvista as pv
+
+    v0 = mesh_volume(arm.vertices, arm.faces)
+    panels, meshes = [], []
+    W1 = binding.weights[:, 1] if binding.weights.shape[1] > 1 else binding.weights[:, 0]
+    for _ in range(2):
+        p = ui.PyVistaPanel(window_size)
+        mesh = pv.PolyData(arm.vertices.copy(), _pv_faces(arm.faces))
+        mesh["forearm weight"] = W1
+        p.plotter.add_mesh(mesh, scalars="forearm weight", cmap="coolwarm", show_edges=False,
+                           smooth_shading=True, show_scalar_bar=False)
+        p.plotter.camera_position = [(1.0, -1.2, 4.2), (1.0, 0.4, 0.0), (0, 1, 0)]
+        panels.append(p)
+        meshes.append(mesh)
+
+    def update(bend, twist):
+        B = arm_pose(arm, bend=np.deg2rad(bend), twist=np.deg2rad(twist))
+        out = {}
+        for mesh, method in zip(meshes, ("lbs", "dqs")):
+            u = binding.skin(B, method)
+            mesh.points = u
+            side = arm.rings >= 0
+            r = radial_distance(arm, u, B)[side]
+            out[f"{method.upper()} volume"] = f"{100 * mesh_volume(u, arm.faces) / v0:.1f} %"
+            out[f"{method.upper()} min radius"] = round(float(r.min()), 3)
+        if float(out["LBS min radius"]) < 0.3 * arm.radius:
+            out["warning"] = "LBS candy-wrapper collapse"
+        return out
+
+    controls = {"bend": ui.slider("elbow bend (°)", 0, 150, 1, 60),
+                "twist": ui.slider("forearm twist (°)", 0, 180, 1, 0)}
+    return ui.Explorer(update, controls, panels, titles=["LBS (linear blend)", "DQS (dual quaternion)"])
+
+
+def skinning_figure(arm, binding, n: int = 19) -> Figure:
+    """Kernel-free: volume vs twist and vs bend, LBS and DQS, and the radius along the arm."""
+    v0 = mesh_volume(arm.vertices, arm.faces)
+    fig, axes = _fig(1, 3, figsize=(13, 3.4))
+    angles = np.linspace(0, 180, n)
+    for key, c in (("lbs", COLORS["ccd"]), ("dqs", COLORS["fabrik"])):
+        vt = [mesh_volume(binding.skin(arm_pose(arm, twist=np.deg2rad(a)), key), arm.faces) / v0
+              for a in angles]
+        vb = [mesh_volume(binding.skin(arm_pose(arm, bend=np.deg2rad(a)), key), arm.faces) / v0
+              for a in np.linspace(0, 150, n)]
+        axes[0].plot(angles, vt, "-o", ms=3, color=c, label=key.upper())
+        axes[1].plot(np.linspace(0, 150, n), vb, "-o", ms=3, color=c, label=key.upper())
+        B = arm_pose(arm, twist=np.pi * 0.98)
+        u = binding.skin(B, key)
+        side = arm.rings >= 0
+        r = radial_distance(arm, u, B, bone=0)[side]
+        x = arm.vertices[side, 0]
+        xs = np.unique(x)
+        axes[2].plot(xs, [r[x == v].mean() for v in xs], color=c, label=key.upper())
+    axes[0].set_title("volume / rest volume vs twist")
+    axes[0].set_xlabel("forearm twist (°)")
+    axes[1].set_title("volume / rest volume vs elbow bend")
+    axes[1].set_xlabel("elbow bend (°)")
+    axes[2].set_title("radius along the arm, twist 176°")
+    axes[2].set_xlabel("x along the arm (elbow at 1)")
+    axes[2].axhline(arm.radius, color="0.5", ls=":")
+    for ax in axes:
+        ax.legend(fontsize=8)
+    return fig
+
+
+# ---------------------------------------------------------------------------------------
+# Faces
+# ---------------------------------------------------------------------------------------
+
+
+def _face_axes(ax, face, title=""):
+    S = face.neutral
+    ax.set_xlim(S[:, 0].min() - 0.1, S[:, 0].max() + 0.1)
+    ax.set_ylim(S[:, 1].min() - 0.45, S[:, 1].max() + 0.2)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    if title:
+        ax.set_title(title)
+
+
+class _FaceArtist:
+    def __init__(self, ax, face, color="0.82"):
+        from matplotlib.collections import LineCollection
+
+        self.face = face
+        e = np.sort(np.concatenate([face.faces[:, [0, 1]], face.faces[:, [1, 2]],
+                                    face.faces[:, [2, 0]]]), axis=1)
+        self.edges = np.unique(e, axis=0)
+        self.lc = LineCollection([], colors=color, linewidths=0.4)
+        ax.add_collection(self.lc)
+        self.lines = {k: ax.plot([], [], "-", color="#3b2a20", lw=2)[0] for k in face.features}
+
+    def set(self, S):
+        self.lc.set_segments(S[self.edges][:, :, :2])
+        for k, c in self.face.curves(S).items():
+            self.lines[k].set_data(c[:, 0], c[:, 1])
+
+
+def face_figure(face) -> Figure:
+    """Kernel-free: the neutral face and every expression shape."""
+    F = face.shapes.shape[0]
+    fig, axes = _fig(1, F, figsize=(2.4 * F, 3.0))
+    for ax, name, S in zip(axes, face.names, face.shapes):
+        _face_axes(ax, face, name)
+        _FaceArtist(ax, face).set(S)
+    return fig
+
+
+def face_explorer(face) -> ui.Explorer:
+    """Blend shapes with weight sliders (delta form); the readout shows C and Σ C."""
+    panel, ax = ui.figure_panel(figsize=(3.6, 4.2))
+    _face_axes(ax, face, "S = Σ C_f S_f")
+    art = _FaceArtist(ax, face)
+    names = face.names[1:]
+
+    def update(**w):
+        wd = np.array([w[n] for n in names])
+        C = delta_to_sum(wd)  # C_neutral = 1 − Σ w
+        art.set(blend(face.shapes, C))
+        return {"C": np.round(C, 3).tolist(), "Σ C": round(float(C.sum()), 12)}
+
+    controls = {n: ui.slider(n, 0.0, 1.0, 0.01, 0.0) for n in names}
+    return ui.Explorer(update, controls, panel)
+
+
+def face_ik_explorer(face, controls_points=("mouth_left", "mouth_right", "chin", "brow_left"),
+                     regularization: float = 1e-3) -> ui.Explorer:
+    """Face IK: drag control points (sliders move them); the weights are solved for."""
+    ids = np.array([face.landmarks[n] for n in controls_points])
+    panel, (ax, axb) = ui.figure_panel(1, 2, figsize=(7.2, 4.2), width_ratios=[1, 1.1])
+    _face_axes(ax, face, "face IK")
+    art = _FaceArtist(ax, face)
+    (tgt,) = ax.plot([], [], "*", color=COLORS["target"], ms=13, label="targets P_l")
+    (got,) = ax.plot([], [], "o", mfc="none", mec=COLORS["jacobian"], ms=9, label="Σ C_f S_l,f")
+    ax.legend(fontsize=7, loc="lower left")
+    bars = axb.bar(range(len(face.names)), np.eye(len(face.names))[0], color="#8c564b")
+    axb.set_xticks(range(len(face.names)), face.names, rotation=30, fontsize=8)
+    axb.set_ylim(-0.2, 1.2)
+    axb.axhline(0, color="0.4", lw=0.8)
+    axb.set_title("weights C_f (bounded to [0, 1])")
+    rest = face.neutral[ids]
+
+    def update(smile, jaw, brow):
+        P = rest.copy()
+        # move the control points: corners up/out, chin down, brow up
+        P[0] += [0.06 * smile, 0.12 * smile, 0.0]
+        P[1] += [-0.06 * smile, 0.12 * smile, 0.0]
+        P[2] += [0.0, -0.28 * jaw, 0.0]
+        P[3] += [0.0, 0.12 * brow, 0.0]
+        r = face_ik(face.shapes, ids, P, regularization=regularization, bounds=(0.0, 1.0))
+        art.set(blend(face.shapes, r.weights))
+        tgt.set_data(P[:, 0], P[:, 1])
+        got.set_data(r.positions[:, 0], r.positions[:, 1])
+        for b, c in zip(bars, r.weights):
+            b.set_height(c)
+        return {"Σ C": f"{r.weights.sum():.15f}", "rms residual": r.rms, "status": r.status}
+
+    controls = {"smile": ui.slider("mouth corners ↑", -0.5, 1.5, 0.05, 0.6),
+                "jaw": ui.slider("chin ↓", -0.5, 1.5, 0.05, 0.3),
+                "brow": ui.slider("brow ↑", -0.5, 1.5, 0.05, 0.0)}
+    return ui.Explorer(update, controls, panel)
