@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._checks import as_array, check_int, check_positive, describe
+from .._checks import as_array, check_int, describe
 
 __all__ = [
     "rotation_matrix",

@@ -119,7 +119,7 @@ def ik_explorer(lengths=(1.0, 0.8, 0.6, 0.4), theta0=None) -> ui.Explorer:
     """Jacobian IK vs CCD vs FABRIK for a target moved with sliders, with error curves."""
     chain = planar_chain(lengths)
     theta0 = np.full(chain.m, 0.3) if theta0 is None else np.asarray(theta0, float)
-    panel, axes = ui.figure_panel(1, 4, figsize=(13, 3.4))
+    panel, axes = ui.figure_panel(1, 4, figsize=(10.4, 2.9))
     arms, tmarks = {}, []
     names = {"jacobian": "Jacobian", "ccd": "CCD", "fabrik": "FABRIK"}
     for ax, key in zip(axes[:3], names):
