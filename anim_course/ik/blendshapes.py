@@ -33,7 +33,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import minimize
 
 from .._checks import as_array, check_positive, describe
 
@@ -253,6 +252,8 @@ def face_ik(shapes, vertex_ids, targets, regularization: float = 0.0, bounds=Non
 
 def _bounded(A, b, lam, prior, lo, hi, C_start, mask):
     """Bounded equality-constrained least squares: SLSQP, then an exact free-set solve."""
+    from scipy.optimize import minimize  # imported here: only the bounded case needs it
+
     D2 = np.diag(mask**2)
     H = 2 * (A.T @ A + lam * D2)
     g = -2 * (A.T @ b + lam * D2 @ prior)

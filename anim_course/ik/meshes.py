@@ -8,7 +8,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.spatial import Delaunay
 
 from .._checks import check_int, check_positive, check_scalar
 from .skeleton import rotation_matrix
@@ -227,6 +226,8 @@ def face_model(spacing: float = 0.07) -> FaceModel:
     >>> face.shapes.shape[0], sorted(face.landmarks)[:2]
     (5, ['brow_left', 'brow_right'])
     """
+    from scipy.spatial import Delaunay  # imported here: keeps `import anim_course.ik` fast
+
     h = check_positive(spacing, "spacing")
     a, b = 1.0, 1.3
     xs = np.arange(-a, a + 1e-9, h)

@@ -28,7 +28,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal
 
 from .._checks import as_array, check_int, check_positive, describe
 from .bvh import Motion
@@ -302,6 +301,8 @@ def filter_channels(frames, fs: float, cutoff: float = 6.0, order: int = 2,
     if cutoff >= fs / 2:
         raise ValueError(f"`cutoff` must be below the Nyquist frequency {fs / 2:g} Hz, got {cutoff:g}")
     order = check_int(order, "order", low=1)
+    from scipy import signal  # imported here: scipy.signal is slow to import
+
     X = X.copy()
     if angle_columns is not None:
         mask = np.asarray(angle_columns, bool)

@@ -28,7 +28,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.spatial.transform import Rotation
 
 from .._checks import as_array, as_points, check_int, check_positive, describe
 
@@ -182,6 +181,8 @@ def transform_to_dual_quaternion(T) -> np.ndarray:
     >>> transform_to_dual_quaternion(np.eye(4))
     array([1., 0., 0., 0., 0., 0., 0., 0.])
     """
+    from scipy.spatial.transform import Rotation  # imported here: keeps `import` fast
+
     T = np.asarray(T, dtype=float)
     if not _is_rigid(T):
         raise ValueError("`T` must be rigid transforms (rotation + translation) for dual quaternions")
