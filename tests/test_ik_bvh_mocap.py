@@ -145,3 +145,23 @@ def test_synthetic_data_needs_a_generator():
     a, _ = synthetic_markers(m, np.random.default_rng(5))
     b, _ = synthetic_markers(m, np.random.default_rng(5))
     np.testing.assert_array_equal(a, b)
+
+
+def test_playback_sampling_interpolates_and_loops():
+    m = walk_cycle(n_frames=10, fps=10.0)
+    np.testing.assert_allclose(m.sample(0.3), m.frames[3])
+    np.testing.assert_allclose(m.sample(0.35), 0.5 * (m.frames[3] + m.frames[4]))
+    np.testing.assert_allclose(m.sample(1.0 + 0.3), m.frames[3])  # one cycle later
+    np.testing.assert_allclose(m.sample(0.95), 0.5 * (m.frames[9] + m.frames[0]))
+
+
+def test_skeleton_limits_clamp_rotation_channels_only():
+    m = load_walk()
+    sk = m.skeleton
+    X = m.frames.copy()
+    knee = sk.channel_slices[sk.index("LeftLeg")].start + 1  # Xrotation of the knee
+    X[:, knee] = -40.0  # bending backwards
+    X[:, 0] = 1e4  # root translation has no limit
+    Y = sk.clamp(X)
+    assert np.all(Y[:, knee] == 0.0) and np.all(Y[:, 0] == 1e4)
+    np.testing.assert_array_equal(np.delete(Y, knee, axis=1), np.delete(X, knee, axis=1))
