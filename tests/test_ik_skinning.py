@@ -5,7 +5,7 @@ import pytest
 
 from anim_course.ik import (arm_mesh, arm_pose, automatic_weights, bind, blend, blend_delta,
                             delta_to_sum, dqs, dual_quaternion_to_transform, face_ik,
-                            face_model, lbs, mesh_volume, radial_distance, rigid_weights,
+                            face_model, lbs, mesh_volume, radial_distance, rigid_weights, ring_radii,
                             rotation_matrix, transform_to_dual_quaternion, translation)
 
 
@@ -86,6 +86,9 @@ def test_dqs_keeps_the_radius_where_lbs_collapses():
     r_dqs = radial_distance(arm, b.skin(B, "dqs"), B, bone=0)[side]
     assert r_lbs.min() < 0.05 * arm.radius  # candy wrapper: the skin collapses
     np.testing.assert_allclose(r_dqs, arm.radius, rtol=1e-9)  # rigid per vertex
+    # the same seen ring by ring, without any bone frame
+    assert ring_radii(arm, b.skin(B, "lbs")).min() < 0.05 * arm.radius
+    np.testing.assert_allclose(ring_radii(arm, b.skin(B, "dqs")), arm.radius, rtol=1e-6)
     v0 = mesh_volume(arm.vertices, arm.faces)
     assert mesh_volume(b.skin(B, "lbs"), arm.faces) < 0.8 * v0
     assert mesh_volume(b.skin(B, "dqs"), arm.faces) > 0.98 * v0

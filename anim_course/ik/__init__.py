@@ -32,14 +32,15 @@ from .skinning import (Binding, automatic_weights, bind, bone_distances, check_w
                        dual_quaternion_to_transform, lbs, mesh_volume, rigid_weights,
                        transform_to_dual_quaternion, translation)
 from .blendshapes import FaceIKResult, blend, blend_delta, delta_to_sum, face_ik
-from .meshes import ArmMesh, FaceModel, arm_mesh, arm_pose, face_model, radial_distance
+from .meshes import (ArmMesh, FaceModel, arm_mesh, arm_pose, face_model, radial_distance,
+                     ring_radii)
 
 __all__ += [
     "Binding", "automatic_weights", "bind", "bone_distances", "check_weights", "dqs",
     "dual_quaternion_to_transform", "lbs", "mesh_volume", "rigid_weights",
     "transform_to_dual_quaternion", "translation",
     "FaceIKResult", "blend", "blend_delta", "delta_to_sum", "face_ik",
-    "ArmMesh", "FaceModel", "arm_mesh", "arm_pose", "face_model", "radial_distance",
+    "ArmMesh", "FaceModel", "arm_mesh", "arm_pose", "face_model", "radial_distance", "ring_radii",
 ]
 
 from .bvh import WALK_PATH, Motion, load_walk, read_bvh, walk_cycle, write_bvh

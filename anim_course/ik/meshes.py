@@ -13,7 +13,8 @@ from .._checks import check_int, check_positive, check_scalar
 from .skeleton import rotation_matrix
 from .skinning import translation
 
-__all__ = ["ArmMesh", "arm_mesh", "arm_pose", "radial_distance", "FaceModel", "face_model"]
+__all__ = ["ArmMesh", "arm_mesh", "arm_pose", "radial_distance", "ring_radii", "FaceModel",
+           "face_model"]
 
 
 @dataclass
@@ -151,6 +152,26 @@ def radial_distance(arm: ArmMesh, vertices, pose_transforms, bone: int | None = 
     Binv = np.linalg.inv(np.asarray(pose_transforms))[idx]
     local = np.einsum("nab,nb->na", Binv[:, :3, :3], V) + Binv[:, :3, 3]
     return np.hypot(local[:, 1], local[:, 2])
+
+
+def ring_radii(arm: ArmMesh, vertices) -> np.ndarray:
+    """Mean distance of each ring of the skinned arm from the ring's centroid, (n_along,).
+
+    A rest ring has the arm's radius; a collapsing ring (the LBS candy wrapper) shrinks.
+    Unlike :func:`radial_distance` it needs no bone frame, so it also works when bent.
+
+    Examples
+    --------
+    >>> arm = arm_mesh(n_around=12, n_along=5)
+    >>> ring_radii(arm, arm.vertices).round(12)
+    array([0.2, 0.2, 0.2, 0.2, 0.2])
+    """
+    V = np.asarray(vertices, dtype=float)
+    side = arm.rings >= 0
+    n_along = int(arm.rings.max()) + 1
+    R = V[side].reshape(n_along, -1, 3)
+    c = R.mean(axis=1, keepdims=True)
+    return np.linalg.norm(R - c, axis=2).mean(axis=1)
 
 
 # ---------------------------------------------------------------------------------------

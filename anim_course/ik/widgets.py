@@ -16,7 +16,7 @@ from .. import ui
 from .blendshapes import blend, delta_to_sum, face_ik
 from .ccd import ccd_steps, solve_ccd, solve_fabrik
 from .jacobian import jacobian, solve_jacobian
-from .meshes import arm_pose, radial_distance
+from .meshes import arm_pose, radial_distance, ring_radii
 from .skeleton import Chain, chain_fk, planar_chain
 from .skinning import mesh_volume
 
@@ -492,11 +492,10 @@ def skinning_explorer(arm, binding, window_size=(380, 300)) -> ui.Explorer:
         for mesh, method in zip(meshes, ("lbs", "dqs")):
             u = binding.skin(B, method)
             mesh.points = u
-            side = arm.rings >= 0
-            r = radial_distance(arm, u, B)[side]
+            r = ring_radii(arm, u)
             out[f"{method.upper()} volume"] = f"{100 * mesh_volume(u, arm.faces) / v0:.1f} %"
-            out[f"{method.upper()} min radius"] = round(float(r.min()), 3)
-        if float(out["LBS min radius"]) < 0.3 * arm.radius:
+            out[f"{method.upper()} thinnest ring"] = round(float(r.min()), 3)
+        if out["LBS thinnest ring"] < 0.5 * arm.radius:
             out["warning"] = "LBS candy-wrapper collapse"
         return out
 
