@@ -199,6 +199,17 @@ def test_face_ik_bounds_and_regularisation():
     assert np.all(bounded.weights >= -1e-12) and np.all(bounded.weights <= 1 + 1e-12)
     assert bounded.status == "bounded" and bounded.active.any()
     np.testing.assert_allclose(bounded.weights[1], 1.0, atol=1e-6)
+    # full smile and most of the jaw at once: impossible if every C_f is in [0, 1] (their sum
+    # would exceed 1), exact with the neutral weight left free (the delta form's box)
+    ids3 = np.r_[ids, face.landmarks["chin"]]
+    C_want = delta_to_sum([1.0, 0.8, 0.0, 0.0])
+    t3 = blend(face.shapes, C_want)[ids3]
+    lo, hi = np.r_[-np.inf, np.zeros(4)], np.r_[np.inf, np.ones(4)]
+    delta = face_ik(face.shapes, ids3, t3, regularization=1e-9, bounds=(lo, hi))
+    assert abs(delta.weights.sum() - 1.0) < 1e-12
+    np.testing.assert_allclose(delta.weights, C_want, atol=1e-4)
+    boxed = face_ik(face.shapes, ids3, t3, regularization=1e-9, bounds=(0.0, 1.0))
+    assert boxed.rms > 10 * delta.rms and abs(boxed.weights.sum() - 1.0) < 1e-12
     # regularisation pulls unconstrained weights to the prior (the neutral face)
     assert abs(free.weights[3]) < 1e-3 and abs(free.weights[4]) < 1e-3
 

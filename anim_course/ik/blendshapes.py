@@ -190,7 +190,9 @@ def face_ik(shapes, vertex_ids, targets, regularization: float = 0.0, bounds=Non
         λ ≥ 0: pulls the weights towards ``prior`` (makes an under-constrained problem
         well posed: with few control points many weight vectors fit).
     bounds : tuple (lo, hi) of floats or arrays (F,), optional
-        Bounds on every weight, e.g. ``(0, 1)``. Must admit Σ C = 1.
+        Bounds on every weight, e.g. ``(0, 1)``; ``±inf`` leaves a weight free (for
+        instance the neutral one, so that the expressions stay in [0, 1] as in the delta
+        form). Must admit Σ C = 1.
     prior : array_like, shape (F,), optional
         Weights the regularisation pulls towards (default: all weight on the first shape).
     regularize_first : bool
@@ -262,12 +264,14 @@ def _bounded(A, b, lam, prior, lo, hi, C_start, mask):
         return 0.5 * C @ H @ C + g @ C
 
     res = minimize(f, np.clip(C_start, lo, hi), jac=lambda C: H @ C + g, method="SLSQP",
-                   bounds=list(zip(lo, hi)),
+                   bounds=[(a if np.isfinite(a) else None, c if np.isfinite(c) else None)
+                           for a, c in zip(lo, hi)],
                    constraints=[{"type": "eq", "fun": lambda C: C.sum() - 1.0,
                                  "jac": lambda C: np.ones_like(C)}],
                    options={"ftol": 1e-14, "maxiter": 500})
     C = np.clip(res.x, lo, hi)
-    span = np.maximum(hi - lo, 1.0)
+    width = hi - lo
+    span = np.where(np.isfinite(width), np.maximum(width, 1.0), 1.0)  # ±inf = no bound
     active = (C <= lo + 1e-7 * span) | (C >= hi - 1e-7 * span)
     free = ~active
     C = np.where(C <= lo + 1e-7 * span, lo, np.where(C >= hi - 1e-7 * span, hi, C))

@@ -608,10 +608,15 @@ def face_ik_explorer(face, controls_points=("mouth_left", "mouth_right", "chin",
     ax.legend(fontsize=7, loc="lower left")
     bars = axb.bar(range(len(face.names)), np.eye(len(face.names))[0], color="#8c564b")
     axb.set_xticks(range(len(face.names)), face.names, rotation=30, fontsize=8)
-    axb.set_ylim(-0.2, 1.2)
+    axb.set_ylim(-1.6, 1.2)
     axb.axhline(0, color="0.4", lw=0.8)
-    axb.set_title("weights C_f (bounded to [0, 1])")
+    axb.set_title("weights C_f (expressions in [0, 1], Σ C_f = 1)")
     rest = face.neutral[ids]
+    # expression weights in [0, 1]; the neutral weight is what Σ C = 1 leaves (it may go
+    # negative: that is the delta form's w_f ∈ [0, 1])
+    F = len(face.names)
+    lo = np.r_[-np.inf, np.zeros(F - 1)]
+    hi = np.r_[np.inf, np.ones(F - 1)]
 
     def update(smile, jaw, brow):
         P = rest.copy()
@@ -620,7 +625,7 @@ def face_ik_explorer(face, controls_points=("mouth_left", "mouth_right", "chin",
         P[1] += [-0.06 * smile, 0.12 * smile, 0.0]
         P[2] += [0.0, -0.28 * jaw, 0.0]
         P[3] += [0.0, 0.12 * brow, 0.0]
-        r = face_ik(face.shapes, ids, P, regularization=regularization, bounds=(0.0, 1.0))
+        r = face_ik(face.shapes, ids, P, regularization=regularization, bounds=(lo, hi))
         art.set(blend(face.shapes, r.weights))
         tgt.set_data(P[:, 0], P[:, 1])
         got.set_data(r.positions[:, 0], r.positions[:, 1])
