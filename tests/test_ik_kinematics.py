@@ -233,3 +233,41 @@ def test_ccd_with_limits_reaches_a_target_of_a_legal_pose():
     target = _reachable_target(chain, rng)
     res = solve_ccd(chain, np.zeros(5), target, max_iter=500)
     assert res.error < 0.05 * chain.reach  # limits may slow CCD down but it gets close
+
+
+# --------------------------------------------------------------------------- orientation (n = 6)
+@pytest.mark.parametrize("planar", [True, False])
+@pytest.mark.parametrize("seed", SEEDS[:4])
+def test_orientation_rows_match_finite_differences(seed, planar):
+    rng = np.random.default_rng(500 + seed)
+    chain = random_chain(rng, 5, planar=planar)
+    theta = rng.uniform(-np.pi, np.pi, 5)
+    J = jacobian(chain, theta, orientation=True)
+    assert J.shape == ((3 if planar else 6), 5)
+    np.testing.assert_allclose(J, jacobian_fd(chain, theta, orientation=True), atol=1e-6, rtol=0)
+
+
+@pytest.mark.parametrize("seed", SEEDS[:4])
+def test_position_and_orientation_targets_are_met_in_3d(seed):
+    from anim_course.ik import chain_frames
+
+    rng = np.random.default_rng(600 + seed)
+    chain = random_chain(rng, 7, planar=False)
+    goal_theta = rng.uniform(-1.0, 1.0, 7)
+    R, p = chain_frames(chain, goal_theta)
+    res = solve_jacobian(chain, np.zeros(7), p[-1], "dls", lam=0.05, max_iter=2000,
+                         target_orientation=R[-1])
+    assert res.status == "converged", res.message
+    R2, p2 = chain_frames(chain, res.theta)
+    np.testing.assert_allclose(p2[-1], p[-1], atol=1e-3)
+    np.testing.assert_allclose(R2[-1], R[-1], atol=1e-3)
+
+
+def test_planar_inverse_with_orientation_is_square():
+    chain = planar_chain([1.0, 0.8, 0.5])
+    res = solve_jacobian(chain, [0.4, 0.4, 0.4], [1.2, 0.9], "inverse", target_orientation=0.5)
+    assert res.status == "converged"
+    assert abs(np.sum(res.theta) - 0.5) < 1e-4  # the last bone's angle is Σθ
+    with pytest.raises(ValueError, match="rotation matrix"):
+        solve_jacobian(spatial_chain([1, 1, 1]), [0, 0, 0], [1, 1, 0],
+                       target_orientation=2 * np.eye(3))

@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._checks import as_array, check_choice, check_int, check_positive, describe
+from .._checks import as_array, check_choice, check_int, check_positive, check_scalar, describe
 from .skeleton import Chain, chain_frames
 
 __all__ = ["IKResult", "jacobian", "jacobian_fd", "ik_step", "solve_jacobian", "METHODS"]
@@ -99,29 +99,55 @@ def _check_target(chain: Chain, target) -> np.ndarray:
     return as_array(target, "target", shape=(chain.dim,))
 
 
-def _jacobian_from_frames(chain: Chain, R: np.ndarray, p: np.ndarray) -> np.ndarray:
+def _jacobian_from_frames(chain: Chain, R: np.ndarray, p: np.ndarray,
+                          orientation: bool = False) -> np.ndarray:
     # World hinge axis of joint j: w_j = R_j a_j (Rot(a_j) leaves a_j fixed).
     w = np.einsum("jab,jb->ja", R, chain.axes)
     # J_:,j = ∂P/∂θ_j = w_j × (P − p_j)   (revolute joint)
-    J = np.cross(w, p[-1] - p[:-1]).T
-    return J[: chain.dim]
+    J = np.cross(w, p[-1] - p[:-1]).T[: chain.dim]
+    if not orientation:
+        return J
+    # orientation rows: the end frame turns at angular velocity Σ_j w_j θ̇_j
+    ang = w[:, 2][None] if chain.planar else w.T
+    return np.vstack([J, ang])
 
 
-def jacobian(chain: Chain, theta) -> np.ndarray:
+def _end_orientation(chain: Chain, R: np.ndarray):
+    """The end frame's orientation: an angle (planar) or a rotation matrix (3D)."""
+    if chain.planar:
+        return float(np.arctan2(R[-1, 1, 0], R[-1, 0, 0]))
+    return R[-1]
+
+
+def _orientation_error(chain: Chain, R: np.ndarray, goal) -> np.ndarray:
+    """Rotation (as a vector, radians) that takes the end frame to ``goal``."""
+    if chain.planar:
+        d = goal - _end_orientation(chain, R)
+        return np.array([(d + np.pi) % (2 * np.pi) - np.pi])
+    from scipy.spatial.transform import Rotation  # imported here: keeps `import` fast
+
+    return Rotation.from_matrix(goal @ R[-1].T).as_rotvec()
+
+
+def jacobian(chain: Chain, theta, orientation: bool = False) -> np.ndarray:
     """Analytic Jacobian ``J_ij = ∂f_i/∂θ_j`` of the end effector (revolute joints).
 
     Column ``j`` is ``w_j × (P − p_j)``: the velocity of the end effector when joint ``j``
-    turns at unit angular speed about its world axis ``w_j``.
+    turns at unit angular speed about its world axis ``w_j``. With ``orientation=True``
+    the rows of the end frame's angular velocity follow (``w_j`` itself; for a planar
+    chain one row of ones), giving the notes' usual ``n = 6`` in 3D (``n = 3`` planar).
 
     Parameters
     ----------
     chain : Chain
     theta : array_like, shape (m,)
+    orientation : bool
+        Append the orientation rows.
 
     Returns
     -------
     ndarray, shape (n, m)
-        ``n = 2`` for planar chains, 3 otherwise.
+        ``n = 2`` for planar chains, 3 otherwise (3 and 6 with orientation).
 
     Examples
     --------
@@ -129,14 +155,19 @@ def jacobian(chain: Chain, theta) -> np.ndarray:
     >>> jacobian(planar_chain([1.0, 1.0]), [0.0, np.pi / 2]).round(12)
     array([[-1., -1.],
            [ 1.,  0.]])
+    >>> jacobian(planar_chain([1.0, 1.0]), [0.0, np.pi / 2], orientation=True)[2]
+    array([1., 1.])
     """
     chain = _check_chain(chain)
     R, p = chain_frames(chain, theta)
-    return _jacobian_from_frames(chain, R, p)
+    return _jacobian_from_frames(chain, R, p, orientation)
 
 
-def jacobian_fd(chain: Chain, theta, h: float = 1e-6) -> np.ndarray:
+def jacobian_fd(chain: Chain, theta, h: float = 1e-6, orientation: bool = False) -> np.ndarray:
     """Jacobian by central finite differences (to check :func:`jacobian`).
+
+    The orientation rows are the rotation between the two perturbed end frames (as a
+    rotation vector) divided by ``2h``.
 
     Examples
     --------
@@ -149,13 +180,17 @@ def jacobian_fd(chain: Chain, theta, h: float = 1e-6) -> np.ndarray:
     chain = _check_chain(chain)
     theta = chain.check_theta(theta)
     h = check_positive(h, "h")
-    J = np.empty((chain.dim, chain.m))
+    n = chain.dim + ((1 if chain.planar else 3) if orientation else 0)
+    J = np.empty((n, chain.m))
     for j in range(chain.m):
         d = np.zeros(chain.m)
         d[j] = h
-        fp = chain_frames(chain, theta + d)[1][-1, : chain.dim]
-        fm = chain_frames(chain, theta - d)[1][-1, : chain.dim]
-        J[:, j] = (fp - fm) / (2 * h)
+        Rp, fp = chain_frames(chain, theta + d)
+        Rm, fm = chain_frames(chain, theta - d)
+        J[: chain.dim, j] = (fp[-1, : chain.dim] - fm[-1, : chain.dim]) / (2 * h)
+        if orientation:
+            goal = _end_orientation(chain, Rp)
+            J[chain.dim:, j] = _orientation_error(chain, Rm, goal) / (2 * h)
     return J
 
 
@@ -243,6 +278,8 @@ def solve_jacobian(
     patience: int = 10,
     backtrack: int = 8,
     use_limits: bool = True,
+    target_orientation=None,
+    orientation_weight: float | None = None,
 ) -> IKResult:
     """Jacobian IK: iterate ``θ_{k+1} = θ_k + Δt θ̇`` with ``θ̇`` from the chosen method.
 
@@ -278,10 +315,19 @@ def solve_jacobian(
         declares itself stalled (0 takes every step as it comes).
     use_limits : bool
         Clamp θ into ``chain.limits`` after every step.
+    target_orientation : float or array_like (3, 3), optional
+        Also ask for an orientation of the end frame: an angle (radians) for a planar
+        chain, a rotation matrix in 3D. The task then has ``n = 3`` (planar) or ``n = 6``
+        rows and ``V`` stacks the position error and the rotation vector still to turn.
+    orientation_weight : float, optional
+        Length that converts radians into the position's units in the error (default:
+        the chain's length), so that one tolerance covers both.
 
     Returns
     -------
     IKResult
+        ``errors`` holds ``|V|`` (position error, plus the weighted orientation error
+        when ``target_orientation`` is given).
 
     Examples
     --------
@@ -292,6 +338,10 @@ def solve_jacobian(
     ('converged', True)
     >>> solve_jacobian(chain, [0.3, 0.3], [3.0, 0.0]).status
     'out of reach'
+    >>> arm3 = planar_chain([1.0, 1.0, 0.5])          # position and angle: J is 3×3
+    >>> r = solve_jacobian(arm3, [0.3, 0.3, 0.3], [1.0, 1.0], "inverse", target_orientation=0.0)
+    >>> r.status, round(float(np.sum(r.theta)), 6)
+    ('converged', 0.0)
     """
     chain = _check_chain(chain)
     theta = chain.check_theta(theta0, "theta0").copy()
@@ -305,26 +355,46 @@ def solve_jacobian(
     backtrack = check_int(backtrack, "backtrack", low=0)
     tol = 1e-4 * chain.reach if tol is None else check_positive(tol, "tol")
     max_move = 0.25 * chain.reach if max_move is None else check_positive(max_move, "max_move")
-    if method == "inverse" and chain.dim != chain.m:
+    orient = target_orientation is not None
+    if orient:
+        if chain.planar:
+            goal = check_scalar(target_orientation, "target_orientation")
+        else:
+            goal = as_array(target_orientation, "target_orientation", shape=(3, 3))
+            if not np.allclose(goal @ goal.T, np.eye(3), atol=1e-6) or np.linalg.det(goal) < 0:
+                raise ValueError("`target_orientation` must be a rotation matrix")
+        wo = chain.reach if orientation_weight is None else check_positive(
+            orientation_weight, "orientation_weight")
+    n = chain.dim + ((1 if chain.planar else 3) if orient else 0)
+    if method == "inverse" and n != chain.m:
         raise ValueError(
-            f"`method`='inverse' needs a square Jacobian ({chain.dim}×{chain.m} here): "
+            f"`method`='inverse' needs a square Jacobian ({n}×{chain.m} here): "
             "use 'pinv', 'transpose' or 'dls'"
         )
     if use_limits:
         theta = chain.clamp(theta)
     d = chain.dim
+
+    def residual(R, p):  # V: what is still to be done, in task space
+        e = target - p[-1, :d]
+        if not orient:
+            return e
+        return np.concatenate([e, wo * _orientation_error(chain, R, goal)])
+
     R, p = chain_frames(chain, theta)
-    errors = [float(np.linalg.norm(target - p[-1, :d]))]
+    V = residual(R, p)
+    errors = [float(np.linalg.norm(V))]
     hist = [theta.copy()]
     singular_steps = 0
     stalled = False
     k = 0
     while k < max_iter and errors[-1] > tol:
-        J = _jacobian_from_frames(chain, R, p)
-        V = target - p[-1, :d]  # desired effector velocity
+        J = _jacobian_from_frames(chain, R, p, orient)
+        if orient:
+            J[d:] *= wo
         nV = float(np.linalg.norm(V))
         if nV > max_move:  # clamp the task-space step: stay where J is a good model
-            V *= max_move / nV
+            V = V * (max_move / nV)
         theta_dot, sing = ik_step(J, V, method, lam)
         singular_steps += sing
         step = dt * theta_dot
@@ -338,7 +408,8 @@ def solve_jacobian(
             if use_limits:
                 trial = chain.clamp(trial)
             Rt, pt = chain_frames(chain, trial)
-            err = float(np.linalg.norm(target - pt[-1, :d]))
+            Vt = residual(Rt, pt)
+            err = float(np.linalg.norm(Vt))
             if err < errors[-1]:
                 break
             step = 0.5 * step
@@ -346,7 +417,7 @@ def solve_jacobian(
             if err >= errors[-1]:  # no step along θ̇ helps: a stationary point
                 stalled = True
                 break
-        theta, R, p = trial, Rt, pt
+        theta, R, p, V = trial, Rt, pt, Vt
         errors.append(err)
         hist.append(theta.copy())
         k += 1
