@@ -7,6 +7,7 @@ running them in the browser never writes outputs into the repository.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import pathlib
 import shutil
@@ -62,39 +63,54 @@ def screenshot_dir():
     return d
 
 
-@pytest.fixture(scope="session")
-def lab_server():
-    """JupyterLab on 127.0.0.1, no token, serving a copy of notebooks/."""
-    work = pathlib.Path(tempfile.mkdtemp(prefix="anim-course-lab-"))
+@contextlib.contextmanager
+def notebook_server(name, argv, probe="/"):
+    """Run a server over a temporary copy of notebooks/ on a free loopback port.
+
+    ``argv(work, port)`` gives the command line. Yields the base URL; on exit the server
+    (and its kernels) is stopped by its process group id and the copy is removed.
+    """
+    work = pathlib.Path(tempfile.mkdtemp(prefix=f"anim-course-{name}-"))
     shutil.copytree(ROOT / "notebooks", work / "notebooks")
     port = free_port()
     env = dict(os.environ, ANIM_COURSE_PYVISTA_BACKEND="static")
     env.pop("ANIM_COURSE_TESTING", None)
-    log = open(work / "lab.log", "w")
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ip", "127.0.0.1",
-         "--port", str(port), "--ServerApp.token=", "--ServerApp.password=",
-         "--ServerApp.disable_check_xsrf=True", "--allow-root", "--LabApp.news_url=",
-         f"--ServerApp.root_dir={work}"],
-        stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+    log_path = work / f"{name}.log"
+    log = open(log_path, "w")
+    proc = subprocess.Popen(argv(work, port), stdout=log, stderr=subprocess.STDOUT, env=env,
+                            start_new_session=True)
     url = f"http://127.0.0.1:{port}"
-    deadline = time.time() + 60
-    while time.time() < deadline:
-        try:
-            urllib.request.urlopen(url + "/api/status", timeout=2)
-            break
-        except Exception:
-            if proc.poll() is not None:
-                raise RuntimeError(f"JupyterLab exited: {(work / 'lab.log').read_text()[-2000:]}")
-            time.sleep(0.5)
-    else:
-        os.killpg(proc.pid, signal.SIGTERM)
-        raise RuntimeError("JupyterLab did not start within 60 s")
-    yield url
-    os.killpg(proc.pid, signal.SIGTERM)  # stop the server (and its kernels) by its PID
     try:
-        proc.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-    log.close()
-    shutil.rmtree(work, ignore_errors=True)
+        deadline = time.time() + 90
+        while True:
+            try:
+                urllib.request.urlopen(url + probe, timeout=2)
+                break
+            except Exception:
+                if proc.poll() is not None:
+                    raise RuntimeError(f"{name} exited: {log_path.read_text()[-2000:]}")
+                if time.time() > deadline:
+                    raise RuntimeError(f"{name} did not start within 90 s")
+                time.sleep(0.5)
+        yield url
+    finally:
+        os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+        log.close()
+        shutil.rmtree(work, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def lab_server():
+    """JupyterLab on 127.0.0.1, no token, serving a copy of notebooks/."""
+    def argv(work, port):
+        return [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ip", "127.0.0.1",
+                "--port", str(port), "--ServerApp.token=", "--ServerApp.password=",
+                "--ServerApp.disable_check_xsrf=True", "--allow-root", "--LabApp.news_url=",
+                f"--ServerApp.root_dir={work}"]
+
+    with notebook_server("lab", argv, probe="/api/status") as url:
+        yield url

@@ -2,19 +2,12 @@
 
 from __future__ import annotations
 
-import os
 import pathlib
-import shutil
-import signal
-import subprocess
 import sys
-import tempfile
-import time
-import urllib.request
 
 import pytest
 
-from .conftest import free_port
+from .conftest import notebook_server
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FLAGSHIPS = [n for n in ("07_cloth", "04_crowds") if (ROOT / "notebooks" / f"{n}.ipynb").exists()]
@@ -27,33 +20,13 @@ pytestmark = pytest.mark.browser
 @pytest.fixture(scope="module")
 def voila_server(browser):
     pytest.importorskip("voila", reason="voila is not installed; Voilà checks skipped")
-    work = pathlib.Path(tempfile.mkdtemp(prefix="anim-course-voila-"))
-    shutil.copytree(ROOT / "notebooks", work / "notebooks")
-    port = free_port()
-    env = dict(os.environ, ANIM_COURSE_PYVISTA_BACKEND="static")
-    env.pop("ANIM_COURSE_TESTING", None)
-    log = open(work / "voila.log", "w")
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1",
-         "--VoilaConfiguration.file_whitelist=['.*']", str(work / "notebooks")],
-        stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
-    url = f"http://127.0.0.1:{port}"
-    for _ in range(120):
-        try:
-            urllib.request.urlopen(url, timeout=2)
-            break
-        except Exception:
-            if proc.poll() is not None:
-                raise RuntimeError((work / "voila.log").read_text()[-2000:])
-            time.sleep(0.5)
-    yield url
-    os.killpg(proc.pid, signal.SIGTERM)
-    try:
-        proc.wait(timeout=20)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-    log.close()
-    shutil.rmtree(work, ignore_errors=True)
+
+    def argv(work, port):
+        return [sys.executable, "-m", "voila", "--no-browser", f"--port={port}",
+                "--Voila.ip=127.0.0.1", str(work / "notebooks")]
+
+    with notebook_server("voila", argv) as url:
+        yield url
 
 
 @pytest.mark.parametrize("name", FLAGSHIPS)
