@@ -32,6 +32,7 @@ instead of live widgets, so exported pages show the point without a kernel.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import importlib
 import os
@@ -66,6 +67,7 @@ __all__ = [
     "animation_html",
     "pyvista_backend",
     "PyVistaPanel",
+    "gl_context",
     "plotter_image",
     "plotter_png",
     "show",
@@ -544,7 +546,11 @@ class Explorer:
         """Call ``update`` with the current values and redraw; errors go to the readout."""
         t0 = time.perf_counter()
         try:
-            diag = self.update_fn(**self.values)
+            with contextlib.ExitStack() as stack:
+                for p in self.panels:  # 3D updates (clear, add_mesh) need their GL context
+                    if isinstance(p, PyVistaPanel):
+                        stack.enter_context(gl_context(p.plotter))
+                diag = self.update_fn(**self.values)
         except Exception as exc:  # a widget must never break the notebook
             self.last_error = f"{type(exc).__name__}: {exc}"
             self.readout.error(self.last_error)
@@ -763,7 +769,25 @@ def pyvista_backend() -> str:
     return "static"
 
 
-_RENDER_LOCK = threading.Lock()
+_RENDER_LOCK = threading.RLock()
+
+
+@contextlib.contextmanager
+def gl_context(plotter):
+    """Make ``plotter``'s OpenGL context current for the duration of the block.
+
+    Several off-screen plotters live in one kernel (every 3D picture of a notebook);
+    VTK may believe another one's context is still current. Anything that touches GL
+    resources of a plotter (render, screenshot, ``clear``, ``add_mesh``,
+    ``remove_actor``) must run with its own context current, under one lock.
+    """
+    with _RENDER_LOCK:
+        rw = plotter.ren_win
+        rw.MakeCurrent()
+        try:
+            yield plotter
+        finally:
+            rw.ReleaseCurrent()
 
 
 def plotter_image(plotter):
@@ -773,14 +797,9 @@ def plotter_image(plotter):
     made current before and released after (JupyterLab 4 runs widget callbacks on a
     kernel subshell thread).
     """
-    with _RENDER_LOCK:
-        rw = plotter.ren_win
-        rw.MakeCurrent()
-        try:
-            plotter.render()
-            return plotter.screenshot(return_img=True)
-        finally:
-            rw.ReleaseCurrent()
+    with gl_context(plotter):
+        plotter.render()
+        return plotter.screenshot(return_img=True)
 
 
 def plotter_png(plotter) -> bytes:
