@@ -868,13 +868,17 @@ def show(obj: Any, **kw) -> Any:
         if backend == "html" and is_static():
             # exported page: embed the whole scene (vtk.js viewer and data) in an iframe,
             # rotatable in the browser with no kernel and no network
+            import warnings
+
             from IPython.display import HTML
 
             page = obj.trame.export_html(None).getvalue()
             src = page.replace("&", "&amp;").replace('"', "&quot;")
             w, h = obj.window_size
-            display(HTML(f'<iframe srcdoc="{src}" style="width:{w}px;max-width:100%;'
-                         f'height:{h}px;border:1px solid #ddd"></iframe>'))
+            with warnings.catch_warnings():  # IPython suggests IFrame, which needs a URL
+                warnings.filterwarnings("ignore", message="Consider using IPython.display.IFrame")
+                display(HTML(f'<iframe srcdoc="{src}" style="width:{w}px;max-width:100%;'
+                             f'height:{h}px;border:1px solid #ddd"></iframe>'))
             obj.close()
             return None
         return obj.show(jupyter_backend=backend, **kw)

@@ -65,6 +65,15 @@ def execute(path: pathlib.Path, timeout: int = 600):
     return nb
 
 
+# The vendored MathJax ships the STIX-Web fonts only (as Jupyter's own server does): tell
+# MathJax to use them instead of looking for its TeX fonts.
+MATHJAX_FONTS = """<script type="text/x-mathjax-config">
+MathJax.Hub.Config({"HTML-CSS": {availableFonts: [], preferredFont: null, webFont: "STIX-Web",
+                                 imageFont: null},
+                    SVG: {font: "STIX-Web"}});
+</script>"""
+
+
 def export(nb, prev_next, index_name="index.html") -> str:
     from nbconvert import HTMLExporter
 
@@ -85,6 +94,7 @@ def export(nb, prev_next, index_name="index.html") -> str:
     if nxt:
         nav.append(f"<a href='{nxt[0]}.html'>{html.escape(nxt[1])} →</a>")
     bar = NAV_CSS + "<div class='ac-nav'>" + "".join(nav) + "</div>"
+    body = re.sub(r"(<head[^>]*>)", lambda m: m.group(1) + MATHJAX_FONTS, body, count=1)
     return re.sub(r"(<body[^>]*>)", lambda m: m.group(1) + bar, body, count=1)
 
 

@@ -49,8 +49,10 @@ def test_page_offline(browser, site, stem):
     outside = []
     page.on("request", lambda r: None if r.url.startswith((base, "data:", "about:", "blob:"))
             else outside.append(r.url))
-    errors = []
+    errors, missing = [], []
     page.on("pageerror", lambda e: errors.append(str(e)))
+    page.on("response", lambda r: missing.append(r.url) if r.status >= 400
+            and not r.url.endswith("favicon.ico") else None)
     try:
         page.goto(f"{base}/{stem}.html", wait_until="load")
         page.wait_for_function(
@@ -61,6 +63,7 @@ def test_page_offline(browser, site, stem):
         links = page.evaluate("() => [...document.querySelectorAll('.ac-nav a')].map(a => a.getAttribute('href'))")
         assert not outside, f"{stem}: requests left the machine: {outside[:5]}"
         assert not errors, f"{stem}: script errors: {errors[:3]}"
+        assert not missing, f"{stem}: files missing from the site: {missing[:5]}"
         assert n_math > 0, f"{stem}: no formula rendered"
         assert n_img > 0, f"{stem}: no figure rendered"
         for href in links:
