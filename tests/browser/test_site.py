@@ -7,6 +7,7 @@ from __future__ import annotations
 import functools
 import http.server
 import pathlib
+import re
 import subprocess
 import sys
 import tempfile
@@ -51,8 +52,11 @@ def test_page_offline(browser, site, stem):
             else outside.append(r.url))
     errors, missing = [], []
     page.on("pageerror", lambda e: errors.append(str(e)))
+    # MathJax probes for optional TeX font files it can do without (it falls back to the
+    # vendored STIX-Web fonts): those may be absent; any other missing file is a bug
+    optional = re.compile(r"(/favicon\.ico|/mathjax/fonts/.*\.(otf|woff2?|eot|ttf))$")
     page.on("response", lambda r: missing.append(r.url) if r.status >= 400
-            and not r.url.endswith("favicon.ico") else None)
+            and not optional.search(r.url) else None)
     try:
         page.goto(f"{base}/{stem}.html", wait_until="load")
         page.wait_for_function(
