@@ -7,18 +7,11 @@ from scipy.optimize import linprog
 
 from anim_course.collision import sat as S
 from anim_course.collision.meshes import rotation
+from anim_course.collision.rules import random_rotations
 from anim_course.collision.volumes import OBB
 
 
-def _random_rotations(rng, n):
-    q = rng.normal(size=(n, 4))
-    q /= np.linalg.norm(q, axis=1, keepdims=True)
-    w, x, y, z = q.T
-    return np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
-        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
-        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
-    ], axis=1)
+_random_rotations = random_rotations  # the library's own sampler (same random stream)
 
 
 def _lp_depth(cA, RA, hA, cB, RB, hB, chunk=150):
