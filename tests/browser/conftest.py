@@ -56,11 +56,48 @@ def browser():
         b.close()
 
 
+LOOPBACK = ("http://127.0.0.1", "ws://127.0.0.1", "data:", "about:", "blob:")
+
+
+def offline_page(browser, **kwargs):
+    """A new page on which every request to another host is refused at once.
+
+    The course runs offline. A network that drops packets (rather than refusing them)
+    would otherwise leave a request to an outside host pending for minutes, and a
+    stylesheet pending in a page's head holds back every script after it. Refusing such
+    requests makes each page behave as on a machine with no network, and the refused
+    addresses are kept in ``page.outside_requests`` for the test to check.
+    """
+    page = browser.new_page(**kwargs)
+    page.outside_requests = []
+    page.script_errors = []
+
+    def refuse(route):
+        page.outside_requests.append(route.request.url)
+        route.abort("internetdisconnected")
+
+    page.route(lambda url: not url.startswith(LOOPBACK), refuse)
+    page.on("pageerror", lambda e: page.script_errors.append(str(e)))
+    return page
+
+
 @pytest.fixture(scope="session")
 def screenshot_dir():
     d = pathlib.Path(tempfile.mkdtemp(prefix="anim-course-shots-"))
     print(f"\nbrowser screenshots: {d}")
     return d
+
+
+class ServerURL(str):
+    """The base URL of a test server, which also knows where the server writes its log."""
+
+    log_path: pathlib.Path
+
+    def log_tail(self, n_chars=3000):
+        try:
+            return self.log_path.read_text(errors="replace")[-n_chars:]
+        except OSError as exc:
+            return f"(no server log: {exc})"
 
 
 @contextlib.contextmanager
@@ -79,7 +116,8 @@ def notebook_server(name, argv, probe="/"):
     log = open(log_path, "w")
     proc = subprocess.Popen(argv(work, port), stdout=log, stderr=subprocess.STDOUT, env=env,
                             start_new_session=True)
-    url = f"http://127.0.0.1:{port}"
+    url = ServerURL(f"http://127.0.0.1:{port}")
+    url.log_path = log_path
     try:
         deadline = time.time() + 90
         while True:

@@ -8,6 +8,8 @@ import time
 
 import pytest
 
+from .conftest import offline_page
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 NOTEBOOKS = sorted(p.name for p in (ROOT / "notebooks").glob("*.ipynb"))
 
@@ -59,7 +61,7 @@ def panel_state(page, idx):
 
 @pytest.mark.parametrize("name", NOTEBOOKS)
 def test_notebook_in_jupyterlab(browser, lab_server, screenshot_dir, name):
-    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    page = offline_page(browser, viewport={"width": 1400, "height": 1000})
     try:
         run_all(page, lab_server, name)
         errs = errors_shown(page)
@@ -90,5 +92,7 @@ def test_notebook_in_jupyterlab(browser, lab_server, screenshot_dir, name):
             page.wait_for_timeout(100)
         page.screenshot(path=str(screenshot_dir / f"{name}.png"))
         assert changed, f"{name}: moving the main slider did not change the panel within {limit:g} s"
+        assert not page.outside_requests, \
+            f"{name}: requests left the machine: {page.outside_requests[:5]}"
     finally:
         page.close()

@@ -15,6 +15,8 @@ import threading
 
 import pytest
 
+from .conftest import offline_page
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 NOTEBOOKS = sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb"))
 
@@ -46,12 +48,9 @@ def test_index_lists_every_lecture(site):
 @pytest.mark.parametrize("stem", NOTEBOOKS)
 def test_page_offline(browser, site, stem):
     out, base = site
-    page = browser.new_page()
-    outside = []
-    page.on("request", lambda r: None if r.url.startswith((base, "data:", "about:", "blob:"))
-            else outside.append(r.url))
-    errors, missing = [], []
-    page.on("pageerror", lambda e: errors.append(str(e)))
+    page = offline_page(browser)
+    outside = page.outside_requests
+    errors, missing = page.script_errors, []
     # MathJax probes for optional TeX font files it can do without (it falls back to the
     # vendored STIX-Web fonts): those may be absent; any other missing file is a bug
     optional = re.compile(r"(/favicon\.ico|/mathjax/fonts/.*\.(otf|woff2?|eot|ttf))$")
