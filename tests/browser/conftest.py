@@ -101,7 +101,7 @@ class ServerURL(str):
 
 
 @contextlib.contextmanager
-def notebook_server(name, argv, probe="/"):
+def notebook_server(name, argv, probe="/", env=None):
     """Run a server over a temporary copy of notebooks/ on a free loopback port.
 
     ``argv(work, port)`` gives the command line. Yields the base URL; on exit the server
@@ -110,7 +110,7 @@ def notebook_server(name, argv, probe="/"):
     work = pathlib.Path(tempfile.mkdtemp(prefix=f"anim-course-{name}-"))
     shutil.copytree(ROOT / "notebooks", work / "notebooks")
     port = free_port()
-    env = dict(os.environ, ANIM_COURSE_PYVISTA_BACKEND="static")
+    env = dict(os.environ if env is None else env, ANIM_COURSE_PYVISTA_BACKEND="static")
     env.pop("ANIM_COURSE_TESTING", None)
     log_path = work / f"{name}.log"
     log = open(log_path, "w")

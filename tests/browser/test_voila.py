@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import pathlib
-import re
-import sys
 
 import pytest
+
+from anim_course import present
 
 from .conftest import notebook_server, offline_page
 
@@ -15,10 +15,6 @@ FLAGSHIPS = [n for n in ("07_cloth", "04_crowds") if (ROOT / "notebooks" / f"{n}
 if not FLAGSHIPS:  # until those lectures exist, check the page machinery on 01_blending
     FLAGSHIPS = ["01_blending"]
 
-# Voilà's stock "lab" template links Font Awesome from a CDN; offline the link is refused
-# and the page must work without it. No other request may leave the machine.
-VOILA_OWN_CDN = re.compile(r"^https://cdn\.jsdelivr\.net/npm/@fortawesome/fontawesome-free")
-
 pytestmark = pytest.mark.browser
 
 
@@ -26,11 +22,11 @@ pytestmark = pytest.mark.browser
 def voila_server(browser):
     pytest.importorskip("voila", reason="voila is not installed; Voilà checks skipped")
 
+    # exactly what `python -m anim_course.present` runs, over the copy of notebooks/
     def argv(work, port):
-        return [sys.executable, "-m", "voila", "--no-browser", f"--port={port}",
-                "--Voila.ip=127.0.0.1", "--show_tracebacks=True", str(work / "notebooks")]
+        return present.voila_command(work / "notebooks", port=port) + ["--show_tracebacks=True"]
 
-    with notebook_server("voila", argv) as url:
+    with notebook_server("voila", argv, env=present.voila_env()) as url:
         yield url
 
 
@@ -64,8 +60,14 @@ def test_voila_renders(browser, voila_server, screenshot_dir, name):
         assert page.evaluate(
             "() => [...document.images].filter(i => i.naturalWidth > 0).length") > 0, \
             diagnosis("no figure rendered")
-        foreign = [u for u in page.outside_requests if not VOILA_OWN_CDN.match(u)]
-        assert not foreign, diagnosis(f"requests left the machine: {foreign[:5]}")
+        assert not page.outside_requests, diagnosis("requests left the machine")
+        # the course's template draws every widget icon (Run, Play, ...) without an icon font
+        icons = page.evaluate("""() => [...document.querySelectorAll('i.fa')]
+                                       .map(i => [i.className, getComputedStyle(i, '::before').content])""")
+        blank = [cls for cls, glyph in icons if glyph in ("none", "normal", '""')]
+        assert not blank, diagnosis(f"icons drawn blank: {blank}")
+        assert all(glyph == '"\u25b6"' for cls, glyph in icons if "fa-play" in cls.split()), \
+            diagnosis(f"Play icons drawn as {icons!r}")
         page.screenshot(path=str(screenshot_dir / f"voila-{name}.png"))
     finally:
         page.close()
