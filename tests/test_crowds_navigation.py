@@ -205,8 +205,21 @@ def test_projection_removes_overlaps():
     rng = np.random.default_rng(6)
     x = rng.uniform(0, 6, size=(40, 2))
     assert min_pairwise_distance(x) < 0.5
-    y = project_positions(x, 0.5, iterations=50)
-    assert min_pairwise_distance(y) >= 1.0 - 5e-3
+    y = project_positions(x, 0.5)
+    assert min_pairwise_distance(y) >= 1.0 * (1 - 1e-9)
+    # no pair is pushed much beyond the clearance it needs (averaged, not summed, pushes)
+    assert np.abs(y - x).max() < 3.0
+
+
+def test_projection_leaves_separated_agents_alone_and_checks_arguments():
+    x = np.array([[0.0, 0.0], [3.0, 0.0], [0.0, 3.0]])
+    assert np.array_equal(project_positions(x, 1.0), x)
+    with pytest.raises(ValueError, match="radius"):
+        project_positions(x, -1.0)
+    with pytest.raises(ValueError, match="margin"):
+        project_positions(x, 1.0, margin=-0.1)
+    with pytest.raises(ValueError, match="positions"):
+        project_positions([1.0, 2.0], 1.0)
 
 
 def test_social_force_method_runs_and_keeps_people_apart():
@@ -234,11 +247,12 @@ def test_dense_circle_orca_arrives_and_overlaps_no_worse_than_reference(seed):
     assert res.min_distance.min() >= 2.28
 
 
-def test_dense_circle_projection_safeguard_reduces_overlap():
+def test_dense_circle_projection_safeguard_removes_every_overlap():
     x, g = circle_scenario(100, 100.0)
     kw = dict(dt=0.25, steps=450, agent_radius=1.5, max_speed=2.0, neighbor_dist=15.0,
               time_horizon=10.0, seed=0, perturbation=1e-4)
     plain = simulate(x, g, "orca", **kw)
     safe = simulate(x, g, "orca", projection=True, **kw)
     assert plain.min_distance.min() < 2.9
-    assert safe.min_distance.min() > max(plain.min_distance.min(), 2.7)
+    # no two agents overlap: minimum centre distance ≥ 2·radius within 1e-6 relative
+    assert safe.min_distance.min() >= 3.0 * (1 - 1e-6)

@@ -176,33 +176,60 @@ def min_pairwise_distance(positions) -> float:
     return float(d[:, 1].min())
 
 
-def project_positions(positions, radius, iterations: int = 30):
-    """Position-projection safeguard: push overlapping pairs apart along their normal.
+def project_positions(positions, radius, iterations: int = 400, margin: float = 0.01):
+    """Position-projection safeguard: push overlapping agents apart until none overlap.
 
-    Each overlapping pair moves half the overlap each (Jacobi sweeps over the pairs
-    found by ``cKDTree.query_pairs``). In a dense crowd a few sweeps shrink the residual
-    overlaps a velocity method leaves to a small fraction; they do not remove them
-    exactly (every push can create a new contact).
+    Every pair closer than ``2·radius·(1 + margin)`` is a distance constraint; each sweep
+    moves both agents of a pair half-way to that distance along their normal, and an
+    agent in several contacts takes the *average* of its corrections (Jacobi sweeps with
+    constraint averaging, as in position-based dynamics). Averaging keeps a crowded agent
+    from being shot out by the sum of its pushes, and the small margin keeps a resolved
+    pair from touching again at the next sweep; sweeps stop as soon as no pair is closer
+    than ``2·radius``. On the dense 100-agent circle this removes every overlap ORCA leaves
+    (minimum centre distance 2·radius) in at most about 150 sweeps per step.
+
+    Parameters
+    ----------
+    positions : array_like, shape (n, 2)
+    radius : float
+        Agent radius (> 0).
+    iterations : int, optional
+        Most sweeps per call. If overlaps remain after them (an impossible packing), the
+        positions are returned as they are; check :func:`min_pairwise_distance`.
+    margin : float, optional
+        Relative clearance the pushes aim for (≥ 0).
+
+    References
+    ----------
+    M. Müller, B. Heidelberger, M. Hennix and J. Ratcliff, "Position based dynamics",
+    J. Vis. Commun. Image Represent. 18(2), 2007.
 
     Examples
     --------
     >>> project_positions([[0.0, 0.0], [1.0, 0.0]], 1.0).round(6).tolist()
-    [[-0.5, 0.0], [1.5, 0.0]]
+    [[-0.51, 0.0], [1.51, 0.0]]
     """
-    x = np.array(positions, float)
+    x = as_points(positions, "positions", dim=2).copy()
+    radius = check_positive(radius, "radius")
+    iterations = check_int(iterations, "iterations", low=1)
+    margin = check_positive(margin, "margin", allow_zero=True)
+    target = 2 * radius * (1 + margin)
     for _ in range(iterations):
-        pairs = cKDTree(x).query_pairs(2 * radius * (1 - 1e-12), output_type="ndarray")
+        pairs = cKDTree(x).query_pairs(target, output_type="ndarray")
         if len(pairs) == 0:
             break
         i, j = pairs[:, 0], pairs[:, 1]
         d = x[j] - x[i]
         dist = np.linalg.norm(d, axis=1)
+        if dist.min() >= 2 * radius * (1 - 1e-12):
+            break
         nrm = d / np.maximum(dist, 1e-12)[:, None]
-        push = 0.5 * (2 * radius - dist)[:, None] * nrm
+        push = 0.5 * (target - dist)[:, None] * nrm
         corr = np.zeros_like(x)
         np.add.at(corr, i, -push)
         np.add.at(corr, j, push)
-        x += corr
+        n_contacts = np.bincount(np.concatenate([i, j]), minlength=len(x))
+        x += corr / np.maximum(n_contacts, 1)[:, None]
     return x
 
 
