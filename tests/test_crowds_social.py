@@ -105,6 +105,12 @@ def test_evacuation_is_reproducible_and_everyone_leaves_a_small_room():
 def test_lane_order_index():
     assert lane_order([[0, 0.5], [1, 0.5], [0, 3.5], [1, 3.5]], [1, 1, -1, -1], 4.0, 4) == 1.0
     assert lane_order([[0, 0.5], [1, 0.5]], [1, -1], 4.0, 4) == 0.0
+    # default bands are about one body width: 5 m -> 8 bands of 0.625 m
+    x = [[0, 0.3], [1, 0.9], [2, 0.4]]
+    assert lane_order(x, [1, -1, 1], 5.0) == lane_order(x, [1, -1, 1], 5.0, 8) == 1.0
+    assert lane_order(x, [1, -1, 1], 5.0, 4) == pytest.approx(1 / 3)
+    with pytest.raises(ValueError, match="n_bins"):
+        lane_order(x, [1, -1, 1], 5.0, 0)
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
@@ -130,3 +136,41 @@ def test_anisotropic_repulsion_weights_people_ahead():
     assert np.isclose(F[1, 0], 0.3 * full)            # 1 has 0 behind it: weight λ
     iso = pair_forces(x, v, 0.3)
     assert np.allclose(iso[0], -iso[1])
+
+
+def test_anisotropy_can_be_measured_from_the_desired_direction():
+    # standing still, the velocity gives no heading: the desired direction does
+    p = SocialForceParams(anisotropy=0.3)
+    x = np.array([[0.0, 0.0], [1.0, 0.0]])
+    F = pair_forces(x, np.zeros((2, 2)), 0.3, p, heading=[1.0, 0.0])
+    full = P.A * np.exp((0.6 - 1.0) / P.B)
+    assert np.isclose(F[0, 0], -full) and np.isclose(F[1, 0], 0.3 * full)
+    F0 = pair_forces(x, np.zeros((2, 2)), 0.3, p)
+    assert np.allclose(np.abs(F0[:, 0]), (0.3 + 0.7 / 2) * full)
+
+
+@pytest.mark.parametrize("seed", [0, 2])
+def test_lanes_form_in_counter_flow(seed):
+    # 32 people in a 20 m x 5 m periodic corridor (0.32 /m^2), half walking each way:
+    # from a random mixture (lane order 0.19 for seed 0, 0.25 for seed 2) to lanes
+    # (0.99-1.00 averaged over the last 5 s of 30 s) that flow at nearly v0
+    res = corridor(32, 1.3, length=20.0, width=5.0, seed=seed, t_end=30.0)
+    assert res.lane_order[0] < 0.4
+    assert res.final_order(5.0) > 0.9
+    late = res.frame_times >= 25.0
+    assert np.mean(res.mean_speed[late]) > 0.85 * 1.3
+    # control: without the person-person forces people walk through each other and the
+    # noise only shuffles them sideways: no lanes (0.35-0.38)
+    ghosts = SocialForceParams(anisotropy=0.5, A=0.0, k=0.0, kappa=0.0)
+    ctrl = corridor(32, 1.3, length=20.0, width=5.0, seed=seed, t_end=30.0, params=ghosts)
+    assert ctrl.final_order(5.0) < 0.6
+    assert res.final_order(5.0) > ctrl.final_order(5.0) + 0.35
+
+
+def test_corridor_validates_its_arguments():
+    with pytest.raises(ValueError, match="length"):
+        corridor(4, length=4.0, width=3.0, t_end=0.1)       # shorter than 2 x range
+    with pytest.raises(ValueError, match="noise"):
+        corridor(4, length=8.0, width=3.0, t_end=0.1, noise=-0.1)
+    with pytest.raises(ValueError, match="t_end"):
+        corridor(4, length=8.0, width=3.0, t_end=0.0)

@@ -85,7 +85,7 @@ def _g(x):
 
 
 def pair_forces(x, v, r, params: SocialForceParams = SocialForceParams(), cutoff=None,
-                h=None):
+                h=None, heading=None):
     """Sum of the person–person forces f_ij on every pedestrian (cKDTree pairs).
 
     Parameters
@@ -105,6 +105,11 @@ def pair_forces(x, v, r, params: SocialForceParams = SocialForceParams(), cutoff
         integrated value ``m/(2h) (1 − exp(−2 c h/m))``: equal to ``c`` for small
         ``c h/m``, and never removing more than the pair's whole sliding velocity in one
         step. ``None``: the exact force.
+    heading : ndarray (n, 2) or (2,), optional
+        Directions φ_ij is measured from in the anisotropic weight (only used when
+        ``params.anisotropy < 1``). Helbing & Molnár measure it from the desired
+        direction of motion e⁰; the default is the direction of the current velocity
+        ``v`` (undefined, hence weight λ + (1 − λ)/2, for someone standing still).
 
     Returns
     -------
@@ -155,8 +160,9 @@ def pair_forces(x, v, r, params: SocialForceParams = SocialForceParams(), cutoff
         return F
     # anisotropic social term: weight by what each one sees ahead
     lam = P.anisotropy
-    ei = v[i] / np.maximum(np.linalg.norm(v[i], axis=1, keepdims=True), 1e-12)
-    ej = v[j] / np.maximum(np.linalg.norm(v[j], axis=1, keepdims=True), 1e-12)
+    e = v if heading is None else np.broadcast_to(np.asarray(heading, float), x.shape)
+    e = e / np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-12)
+    ei, ej = e[i], e[j]
     wi = lam + (1 - lam) * (1 + np.sum(-nij * ei, axis=1)) / 2   # j ahead of i?
     wj = lam + (1 - lam) * (1 + np.sum(nij * ej, axis=1)) / 2    # i ahead of j?
     np.add.at(F, i, (wi * social)[:, None] * nij + contact)
@@ -473,29 +479,72 @@ def corridor_scenario(n: int = 60, length: float = 20.0, width: float = 4.0, see
     return pts, r, s
 
 
-def lane_order(x, direction, width, n_bins: int = 8) -> float:
-    """Lane-segregation index: mean over lateral bins of |n₊ − n₋| / (n₊ + n₋).
+def lane_order(x, direction, width, n_bins: int | None = None) -> float:
+    """Lane-segregation index: |n₊ − n₋| / (n₊ + n₋) over lateral bins, weighted by n₊ + n₋.
 
-    1 when every lane holds people of one direction only; about 0 when mixed.
+    The corridor ``0 ≤ y ≤ width`` is cut into ``n_bins`` bands along the walking
+    direction and n₊, n₋ count the people of each direction in a band. 1 when every
+    band holds people of one direction only; about 0 when thoroughly mixed (a random
+    start with a few people per band gives 0.2–0.4).
+
+    Parameters
+    ----------
+    x : array_like (n, 2)
+        Positions.
+    direction : array_like (n,)
+        Walking direction of each person (its sign is used).
+    width : float
+        Corridor width.
+    n_bins : int, optional
+        Number of bands. Default: bands about one body width (0.6 m) wide,
+        ``max(1, round(width / 0.6))``. Much narrower bands hold one person or none
+        and make the index noisy (and trivially high).
+
+    Returns
+    -------
+    float
 
     Examples
     --------
     >>> lane_order([[0, 0.5], [1, 0.5], [0, 3.5], [1, 3.5]], [1, 1, -1, -1], 4.0, 4)
     1.0
     """
-    x = np.asarray(x, float)
-    s = np.asarray(direction, float)
+    x = as_array(x, "x", shape=(None, 2))
+    s = as_array(direction, "direction", shape=(x.shape[0],))
+    width = check_positive(width, "width")
+    if n_bins is None:
+        n_bins = max(1, int(round(width / 0.6)))
+    n_bins = check_int(n_bins, "n_bins", low=1)
     b = np.clip((x[:, 1] / width * n_bins).astype(int), 0, n_bins - 1)
     plus = np.bincount(b, weights=(s > 0), minlength=n_bins)
     minus = np.bincount(b, weights=(s < 0), minlength=n_bins)
     tot = plus + minus
     m = tot > 0
+    if not m.any():
+        return 0.0
     return float(np.sum(np.abs(plus - minus)[m]) / np.sum(tot[m]))
 
 
 @dataclass
 class CorridorResult:
-    """Outcome of :func:`corridor`: frames, lane order over time, radii, directions."""
+    """Outcome of :func:`corridor`.
+
+    Attributes
+    ----------
+    frames : ndarray (f, n, 2)
+        Positions every ``frame_every`` seconds.
+    frame_times : ndarray (f,)
+    lane_order : ndarray (f,)
+        :func:`lane_order` of each frame.
+    radii : ndarray (n,)
+    direction : ndarray (n,)
+        +1 (walking to +x) or −1.
+    length, width : float
+        The corridor.
+    mean_speed : ndarray (f,)
+        Mean walking speed along each person's own direction, ``mean(direction · v_x)``
+        (m/s): near v⁰ in free flow, near 0 when the counter-streams clog.
+    """
 
     frames: np.ndarray
     frame_times: np.ndarray
@@ -504,17 +553,67 @@ class CorridorResult:
     direction: np.ndarray
     length: float
     width: float
+    mean_speed: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    def final_order(self, seconds: float = 5.0) -> float:
+        """Lane order averaged over the frames of the last ``seconds`` (one frame's index
+        flickers as people jostle between bands).
+
+        Examples
+        --------
+        >>> res = corridor(10, 1.0, length=8.0, width=3.0, t_end=2.0)
+        >>> bool(0 <= res.final_order(1.0) <= 1)
+        True
+        """
+        seconds = check_positive(seconds, "seconds", allow_zero=True)
+        late = self.frame_times >= self.frame_times[-1] - seconds - 1e-9
+        return float(np.mean(self.lane_order[late]))
 
 
-def corridor(n: int = 60, desired_speed: float = 1.3, *, length: float = 20.0,
-             width: float = 4.0, seed: int = 0, h: float = 0.01, t_end: float = 30.0,
-             frame_every: float = 0.5, noise: float = 0.0,
+def corridor(n: int = 32, desired_speed: float = 1.3, *, length: float = 20.0,
+             width: float = 5.0, seed: int = 0, h: float = 0.01, t_end: float = 60.0,
+             frame_every: float = 0.5, noise: float = 0.1,
              params: SocialForceParams = SocialForceParams(anisotropy=0.5)) -> CorridorResult:
     """Counter-flow in a periodic corridor (walls at y = 0 and y = width): lanes form.
 
-    The default parameters are the paper's with an anisotropic social force (λ = 0.5,
-    Helbing & Molnár 1995): people react mostly to those in front of them, which is what
-    makes the lanes stable.
+    Half of the people (every other one, placed at random) want to walk to +x at
+    ``desired_speed``, the others to −x; the corridor wraps around at x = 0 / length,
+    and people near the seam feel those on the other side of it. The default parameters
+    are the paper's with an anisotropic social force (λ = 0.5, Helbing & Molnár 1995,
+    φ_ij measured from the desired direction e⁰): people react mostly to those in front
+    of them. Head-on encounters push people sideways; behind someone walking one's own
+    way there are none, so the two streams separate into lanes (车道形成) within a few
+    tens of seconds. At higher densities (about 0.5 /m² and up with these short-range
+    forces) the counter-streams can clog across the whole width instead.
+
+    Parameters
+    ----------
+    n : int
+        Number of people (at least 2).
+    desired_speed : float
+        v⁰ (m/s).
+    length, width : float
+        The corridor (m); ``length`` must exceed twice the interaction range (about 2.3 m)
+        so that nobody meets the same person twice across the seam.
+    seed : int
+        Seed of the initial placement and of the noise.
+    h : float
+        Integration step (s).
+    t_end : float
+        Simulated time (s).
+    frame_every : float
+        Interval between stored frames (s).
+    noise : float
+        Individual fluctuations (Helbing, Farkas & Vicsek's lane simulations): a white
+        noise force per unit mass of intensity ``noise·sqrt(2/τ)``, i.e. a velocity kick
+        ``noise·sqrt(2h/τ)·ξ`` per step. ``noise`` is the standard deviation (m/s) by
+        which a lone walker's velocity wanders around v⁰e⁰, independent of ``h``.
+        Strong noise (about 0.3 m/s and up) mixes the lanes again.
+    params : SocialForceParams
+
+    Returns
+    -------
+    CorridorResult
 
     Examples
     --------
@@ -524,30 +623,46 @@ def corridor(n: int = 60, desired_speed: float = 1.3, *, length: float = 20.0,
     """
     v0 = check_positive(desired_speed, "desired_speed")
     h = check_positive(h, "h")
+    t_end = check_positive(t_end, "t_end")
+    frame_every = check_positive(frame_every, "frame_every")
+    noise = check_positive(noise, "noise", allow_zero=True)
     x, r, s = corridor_scenario(n, length, width, seed)
+    n, length, width = len(x), float(length), float(width)
+    P = params
+    cutoff = 2 * float(r.max()) + 20 * P.B          # pair_forces' default range
+    if length <= 2 * cutoff:
+        raise ValueError(f"`length` must be larger than twice the interaction range "
+                         f"({2 * cutoff:.2f} m), got {length}")
     rng = np.random.default_rng(seed + 1)
     walls = np.array([[[-length, 0.0], [2 * length, 0.0]],
                       [[-length, width], [2 * length, width]]])
     v = np.zeros_like(x)
     e = np.stack([s, np.zeros(n)], axis=1)
+    kick = noise * np.sqrt(2 * h / P.tau)
     every = max(1, int(round(frame_every / h)))
-    frames, ftimes, order = [], [], []
-    P = params
+    frames, ftimes, order, speed = [], [], [], []
     for k in range(int(np.ceil(t_end / h)) + 1):
         if k % every == 0:
             frames.append(x.copy())
             ftimes.append(k * h)
             order.append(lane_order(x, s, width))
-        # periodic images: copies shifted by ±length so people see across the seam
-        xs = np.vstack([x, x + [length, 0], x - [length, 0]])
-        vs = np.vstack([v, v, v])
-        rs = np.concatenate([r, r, r])
-        F = P.mass * (v0 * e - v) / P.tau + pair_forces(xs, vs, rs, P, h=h)[:n]
+            speed.append(float(np.mean(s * v[:, 0])))
+        # periodic images, only of the people within the interaction range of the seam:
+        # those at x < cutoff reappear at x + length, those at x > length - cutoff at
+        # x - length; each original meets each neighbour once (length > 2 cutoff)
+        lo = np.nonzero(x[:, 0] < cutoff)[0]
+        hi = np.nonzero(x[:, 0] > length - cutoff)[0]
+        idx = np.concatenate([np.arange(n), lo, hi])
+        xs = x[idx]
+        xs[n:n + len(lo), 0] += length
+        xs[n + len(lo):, 0] -= length
+        F = P.mass * (v0 * e - v) / P.tau
+        F += pair_forces(xs, v[idx], r[idx], P, cutoff=cutoff, h=h, heading=e[idx])[:n]
         F += wall_forces(x, v, r, walls, P, h=h)
-        if noise > 0:
-            F += noise * P.mass * rng.standard_normal((n, 2))
         v = v + h * F / P.mass
+        if noise > 0:
+            v += kick * rng.standard_normal((n, 2))
         x = x + h * v
         x[:, 0] = np.mod(x[:, 0], length)
     return CorridorResult(np.array(frames), np.array(ftimes), np.array(order), r, s,
-                          length, width)
+                          length, width, np.array(speed))
