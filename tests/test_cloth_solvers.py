@@ -61,7 +61,7 @@ def test_galerkin_blocks_equal_the_sparse_triple_product(hanging):
     mg = GridMultigrid(c, dtype=np.float64).update(A)
     fine = A.tocsr()
     for level in mg.levels:
-        P = sp.kron(level.P, sp.eye(3)).tocsr()
+        P = level.P                    # (3 N_fine, 3 N_coarse): the node weights ⊗ I₃
         coarse = (P.T @ fine @ P).toarray()
         np.testing.assert_allclose(level.A.matrix.toarray(), coarse, atol=1e-12 * abs(coarse).max())
         fine = sp.csr_matrix(coarse)
@@ -82,5 +82,5 @@ def test_multigrid_needs_a_grid():
     from anim_course.cloth import make_cloth
     with pytest.raises(ValueError, match="grid cloth"):
         GridMultigrid(make_cloth(np.eye(3), [[0, 1], [1, 2]]))
-    with pytest.raises(ValueError, match="more than 5"):
+    with pytest.raises(ValueError, match="more than 9"):
         GridMultigrid(grid(4, 4))

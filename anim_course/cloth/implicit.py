@@ -323,7 +323,7 @@ def step_implicit(cloth: Cloth, x, v, h, *, tol=1e-4, max_iter=500, precondition
         P⁻¹ of the conjugate gradients: a geometric multigrid V-cycle
         (:class:`~anim_course.cloth.multigrid.GridMultigrid`, grid cloths only), Baraff and
         Witkin's block Jacobi (inverse 3×3 diagonal blocks), Jacobi, or none. ``"auto"``:
-        multigrid for a grid larger than 5 × 5, else block Jacobi.
+        multigrid for a grid larger than 9 × 9, else block Jacobi.
     definite : bool, optional
         Drop the transverse stiffness of compressed springs (keeps the matrix positive
         definite under buckling; see :func:`~anim_course.cloth.forces.spring_jacobian_blocks`).
@@ -371,7 +371,7 @@ def step_implicit(cloth: Cloth, x, v, h, *, tol=1e-4, max_iter=500, precondition
     ws, b = _system_parts(cloth, x, v, h, definite)
     A, free3 = ws["A"], ws["free3"]
     if preconditioner == "auto":
-        preconditioner = "multigrid" if cloth.shape and max(cloth.shape) > 5 else "block"
+        preconditioner = "multigrid" if cloth.shape and max(cloth.shape) > 9 else "block"
     A_csr = ws["A_csr"].set_blocks(A.data).matrix
     if preconditioner == "multigrid":
         precond = GridMultigrid.for_cloth(cloth).update(A, fine=A_csr)   # multigrid.py

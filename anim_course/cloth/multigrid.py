@@ -14,7 +14,8 @@ built once per cloth: the bilinear interpolation P from each grid to the next fi
 the linear map that takes the 3×3 blocks of a matrix to the blocks of its Galerkin coarse
 matrix Pᵀ A P (the sparsity pattern never changes, so this is one sparse product per
 level and step). Per step: the coarse matrices, the inverses of their 3×3 diagonal blocks
-(the smoother is damped block Jacobi) and a dense Cholesky factor of the coarsest one.
+(the smoother is damped block Jacobi) and a sparse factorisation (SuperLU) of the coarsest
+one, which is solved exactly.
 
 References
 ----------
@@ -29,8 +30,8 @@ block-diagonal preconditioner).
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sp
+import scipy.sparse.linalg as spla
 
 from ._core import block_pattern
 from .model import Cloth
@@ -153,13 +154,14 @@ class _Level:
     """One coarse grid: interpolation, Galerkin block map, BSR matrix and smoother."""
 
     def __init__(self, P, fine_indices, fine_indptr, dtype):
-        self.P = P.tocsr().astype(dtype)     # (N_fine, N_coarse), scalar weights per node
-        self.R = self.P.T.tocsr()
+        # (3 N_fine, 3 N_coarse): the scalar weight per node pair, the same for x, y and z
+        self.P = sp.kron(P, sp.identity(3), format="csr").astype(dtype)
+        self.R = self.P.T.tocsr()                            # restriction Pᵀ
         nf, nc = P.shape
         # every fine block (i, j) adds P[i, I] P[j, J] × block to the coarse block (I, J)
         rows = np.repeat(np.arange(nf), np.diff(fine_indptr))
         cols = fine_indices
-        coo = self.P.tocoo()
+        coo = P.tocoo()
         par = [[] for _ in range(nf)]
         for r, cc, w in zip(coo.row, coo.col, coo.data):   # once per cloth, ≤ 4 parents
             par[r].append((cc, w))
@@ -200,11 +202,9 @@ class GridMultigrid:
         A grid cloth (made by :func:`~anim_course.cloth.model.grid`).
     coarsest : int, optional
         Coarsen until the grid has at most this many points per side; that grid is
-        solved exactly (dense Cholesky). ``coarsest=9`` corrects the smooth error
-        better (cotton sheet, 32 × 32: 11–13 CG iterations instead of 14–18) but its
-        243 × 243 factor each step costs 1.4 ms single-threaded and 18 ms of CPU with
-        multi-threaded BLAS on a busy 2-core machine (5 × 5: 0.2 ms either way), so 5
-        is the default.
+        solved exactly (a sparse LU factorisation, single-threaded, refactored each step).
+        The smooth error of a draped sheet is corrected better by a larger coarsest grid:
+        cotton sheet, 32 × 32, 11 CG iterations with 9 against 16 with 5.
     omega : float, optional
         Damping of the block-Jacobi smoother.
     dtype : numpy dtype, optional
@@ -229,10 +229,10 @@ class GridMultigrid:
     >>> A, b = implicit_system(c, c.x0, np.zeros_like(c.x0), 1 / 30)
     >>> mg = GridMultigrid.for_cloth(c).update(A)
     >>> [level.n for level in mg.levels], mg(b).shape
-    ([81, 25], (867,))
+    ([81], (867,))
     """
 
-    def __init__(self, cloth: Cloth, *, coarsest=5, omega=0.8, dtype=np.float32):
+    def __init__(self, cloth: Cloth, *, coarsest=9, omega=0.8, dtype=np.float32):
         if not isinstance(cloth, Cloth) or cloth.shape is None or max(cloth.shape) <= coarsest:
             raise ValueError("`cloth` must be a grid cloth (made by `grid`) with more than "
                              f"{coarsest} particles on a side for multigrid")
@@ -306,12 +306,14 @@ class GridMultigrid:
             level.A.set_blocks(data)
             self.smoothers.append(
                 level.D.set_blocks(block_jacobi_inverse(data[level.diag_pos])).matrix)
-        self.coarse = sla.cho_factor(self.levels[-1].A.matrix.toarray().astype(np.float64))
+        coarse = self.levels[-1].A.matrix.astype(np.float64).tocsc()
+        self.coarse = spla.splu(coarse, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                                options={"SymmetricMode": True})
         return self
 
     def _vcycle(self, depth, b):
         if depth == len(self.levels):
-            return sla.cho_solve(self.coarse, b).astype(self.dtype)
+            return self.coarse.solve(b.astype(np.float64)).astype(self.dtype)
         A = self.fine_matrix if depth == 0 else self.levels[depth - 1].A.matrix
         D, w = self.smoothers[depth], self.omega
         fine = depth == 0
@@ -321,8 +323,7 @@ class GridMultigrid:
             x.reshape(-1, 3)[self.pinned] = 0.0
         r = b - A @ x
         level = self.levels[depth]
-        rc = (level.R @ r.reshape(-1, 3)).ravel()            # restrict
-        x += (level.P @ self._vcycle(depth + 1, rc).reshape(-1, 3)).ravel()   # correct
+        x += level.P @ self._vcycle(depth + 1, level.R @ r)   # restrict, solve, correct
         r = b - A @ x
         x += w * (D @ r)                         # post-smoothing
         if fine:
