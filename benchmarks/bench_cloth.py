@@ -16,8 +16,9 @@ measured in this run; the note gives the CG iterations, the relative difference
 The cotton sheet is also solved with Baraff and Witkin's block-Jacobi preconditioner at
 the same tolerance, to show what multigrid buys. Scaling: 16, 32, 64 and 128 cells a side.
 
-Optional peer baseline: when ``taichi`` is installed, its CPU implicit mass–spring example
-is timed in the same run; otherwise the table says it was not available.
+Peer baseline: when ``taichi`` is installed (``pip install anim-course[bench]``), its CPU
+implicit mass–spring example is timed at 32 and 64 cells in the same run and the course's
+step is compared with it; otherwise the table says it was not available.
 
 Run: ``python benchmarks/run.py cloth`` (or this file directly). The machine is shared:
 compare the CPU column and the ratios, both measured in the same run.
@@ -126,23 +127,59 @@ for kind in ("cotton", "heavy"):
                 target_ms=TARGETS_EXPLICIT.get(cells), repeat=25))
 
 
-def _taichi_case():
-    """Taichi's own CPU implicit mass–spring example, if taichi is installed."""
+TAICHI_SIZES = (32, 64)
+
+
+def _taichi_cases():
+    """Taichi's own CPU implicit mass–spring example at 32 and 64 cells, if installed.
+
+    The example sizes its sparse-matrix builders for at most 10,000 triplets, fewer than
+    a 32 × 32 sheet's stiffness matrix holds (it crashes there); the builders are made
+    with room for every spring's four 2 × 2 blocks instead. One CPU thread, like the
+    course's step (BLAS is single-threaded above).
+    """
     try:
         import importlib
 
         ti = importlib.import_module("taichi")
         example = importlib.import_module("taichi.examples.simulation.implicit_mass_spring")
     except Exception as exc:   # not installed, or the example moved
-        return Case("taichi implicit mass–spring example (CPU)", lambda: None, repeat=1,
-                    note=f"not available here ({type(exc).__name__}); install taichi to compare")
-    ti.init(arch=ti.cpu)
-    sim = example.Cloth(N=32)
-    return Case("taichi implicit mass–spring example (CPU), 32x32", lambda: sim.update(H),
-                repeat=9, note="peer baseline: a 2D sheet, direct sparse LDLᵀ each step")
+        return [Case(f"taichi implicit mass–spring example (CPU), {n}x{n}", lambda: None,
+                     repeat=1, note=f"not available here ({type(exc).__name__}); "
+                                    "pip install anim-course[bench] to compare")
+                for n in TAICHI_SIZES]
+    ti.init(arch=ti.cpu, cpu_max_num_threads=1, log_level=ti.WARN)
+    builder = ti.linalg.SparseMatrixBuilder
+    cases = []
+    for n in TAICHI_SIZES:
+        room = 16 * (2 * n * (n + 1) + 2 * n * n) + 4 * (n + 1) ** 2
+
+        def roomy(rows, cols, max_num_triplets=0, **kw):
+            return builder(rows, cols, max_num_triplets=room, **kw)
+
+        ti.linalg.SparseMatrixBuilder = roomy
+        try:
+            sim = example.Cloth(N=n)
+        finally:
+            ti.linalg.SparseMatrixBuilder = builder
+        cases.append(Case(f"taichi implicit mass–spring example (CPU), {n}x{n}",
+                          (lambda sim=sim: sim.update(H)), repeat=9 if n <= 32 else 5,
+                          note="peer: a 2D sheet (2 unknowns per particle, no bending "
+                               "springs), float32, direct sparse LDLᵀ each step"))
+    return cases
 
 
-CASES.append(_taichi_case())
+TAICHI = _taichi_cases()
+CASES.extend(TAICHI)
+for n, peer in zip(TAICHI_SIZES, TAICHI):
+    if peer.repeat > 1:                       # taichi ran: the course's step against it
+        cloth = sheet("cotton", n)
+        x, v, _ = state(cloth)
+        CASES.append(Case(
+            f"implicit step, multigrid PCG, cotton {n}x{n}, against taichi",
+            (lambda c=cloth, x=x, v=v: implicit(c, x, v, "multigrid")),
+            baseline=peer.figure, repeat=9 if n <= 32 else 5,
+            note="the course's 3D step (3 unknowns per particle, bending springs too)"))
 
 
 if __name__ == "__main__":
