@@ -62,6 +62,75 @@ def test_explicit_step_follows_the_notes_order():
     assert s.ok and s.status == "ok" and s.cg_iterations == 0
 
 
+def _plain_explicit_step(c, x, v, h):
+    """The notes' explicit step, its largest strain and energy, in plain numpy (np.add.at)."""
+    i, j = c.springs[:, 0], c.springs[:, 1]
+    d = x[j] - x[i]
+    length = np.linalg.norm(d, axis=1)
+    u = d / length[:, None]
+    rate = np.sum((v[j] - v[i]) * u, axis=1)
+    fij = (c.k * (length - c.rest_lengths) + c.k_d * rate)[:, None] * u     # Hooke + damping
+    f = np.zeros_like(x)
+    np.add.at(f, i, fij)
+    np.add.at(f, j, -fij)
+    f += c.mass[:, None] * c.gravity - c.drag * v
+    a = f / c.mass[:, None]
+    a[c.pinned] = 0
+    v1 = v + h * a
+    v1[c.pinned] = 0
+    x1 = x + h * v1
+    l1 = np.linalg.norm(x1[j] - x1[i], axis=1)
+    e1 = (0.5 * np.sum(c.mass * np.sum(v1 * v1, axis=1))
+          + 0.5 * np.sum(c.k * (l1 - c.rest_lengths) ** 2) - np.sum(c.mass * (x1 @ c.gravity)))
+    return x1, v1, np.max(l1 / c.rest_lengths), e1
+
+
+@pytest.mark.parametrize("cloth", [
+    grid(9, 7, k=300.0, k_shear=200.0, k_bend=50.0, k_d=0.7, drag=0.2, pinned="top corners"),
+    grid(17, 17, size=1.0, mass=0.2 / 17 ** 2, k=1e4, k_d=0.05, pinned="top corners"),
+    make_cloth([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.5], [2, 0, 0]],
+               [[0, 1], [3, 0], [1, 2], [2, 3], [1, 4], [4, 3], [2, 4]],
+               k=[5.0, 7.0, 9.0, 11.0, 13.0, 15.0, 17.0], mass=[1.0, 2.0, 3.0, 4.0, 5.0],
+               k_d=0.3, drag=0.1, pinned=[2]),
+])
+def test_explicit_step_and_diagnostics_match_a_plain_numpy_step(cloth):
+    rng = np.random.default_rng(11)
+    scale = cloth.rest_lengths.min()
+    h = 1e-4
+    for _ in range(3):                              # several random states, same cloth
+        x = cloth.x0 + 0.2 * scale * rng.standard_normal(cloth.x0.shape)
+        v = rng.standard_normal(cloth.x0.shape)
+        v[cloth.pinned] = 0
+        x1, v1, smax, e1 = _plain_explicit_step(cloth, x, v, h)
+        s = step_explicit(cloth, x, v, h)
+        assert s.ok
+        np.testing.assert_allclose(s.v, v1, rtol=1e-12, atol=1e-12 * np.abs(v1).max())
+        np.testing.assert_allclose(s.x, x1, rtol=1e-13, atol=1e-15)
+        assert s.max_strain == pytest.approx(smax, rel=1e-13)   # of the new state
+        assert s.energy == pytest.approx(e1, rel=1e-11, abs=1e-12)
+    # the scratch arrays reused between calls never leak into a result
+    f1 = total_force(cloth, x, v)
+    keep = f1.copy()
+    total_force(cloth, x1, -v)
+    np.testing.assert_array_equal(f1, keep)
+
+
+def test_explicit_blowup_diagnostics_describe_the_state_returned():
+    c = grid(6, 6, k=1e4, mass=1e-3, pinned="top corners")
+    rng = np.random.default_rng(2)
+    x = c.x0 + 0.02 * rng.standard_normal(c.x0.shape)
+    v = np.zeros_like(x)
+    with pytest.warns(RuntimeWarning, match="blew up"):
+        s = step_explicit(c, x, v, 0.05)
+    assert s.status == "unstable" and not s.ok
+    np.testing.assert_array_equal(s.x, x)              # the state before the step …
+    _, _, _, e0 = _plain_explicit_step(c, x, v, 0.0)   # … and its strain and energy
+    i, j = c.springs.T
+    assert s.max_strain == pytest.approx(np.max(np.linalg.norm(x[j] - x[i], axis=1)
+                                                / c.rest_lengths), rel=1e-13)
+    assert s.energy == pytest.approx(e0, rel=1e-11)
+
+
 def _hanging(m=8, k=1e4):
     return grid(m, m, k=k, pinned="top corners", k_d=1.0)
 

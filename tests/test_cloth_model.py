@@ -60,6 +60,31 @@ def test_forces_sum_per_particle_match_a_loop_and_newton_third_law():
     np.testing.assert_allclose(ft, ref + c.mass[:, None] * c.gravity - 0.2 * v, atol=1e-12)
 
 
+def test_spring_sums_and_differences_match_np_add_at_bit_for_bit():
+    from anim_course.cloth._core import (scatter, scatter_axes, spring_diff, spring_diff_axes,
+                                         spring_lengths)
+    rng = np.random.default_rng(3)
+    for c in (grid(6, 9), make_cloth(rng.standard_normal((7, 3)),
+                                     [[0, 1], [5, 2], [1, 3], [6, 0], [4, 5], [2, 6], [3, 4]])):
+        i, j = c.springs[:, 0], c.springs[:, 1]
+        x = rng.standard_normal(c.x0.shape)
+        w = rng.standard_normal((c.n_springs, 3))
+        ref = np.zeros_like(x)
+        for s in range(c.n_springs):                 # spring order, as the sparse products
+            ref[i[s]] += w[s]
+            ref[j[s]] -= w[s]
+        np.testing.assert_array_equal(spring_diff(c, x), x[j] - x[i])
+        np.testing.assert_array_equal(spring_diff_axes(c, x), (x[j] - x[i]).T)
+        np.testing.assert_allclose(spring_lengths(c, x), np.linalg.norm(x[j] - x[i], axis=1),
+                                   rtol=1e-15)
+        np.testing.assert_array_equal(scatter(c, w), ref)
+        np.testing.assert_array_equal(scatter_axes(c, np.ascontiguousarray(w.T)), ref)
+        add_at = np.zeros_like(x)
+        np.add.at(add_at, i, w)
+        np.add.at(add_at, j, -w)
+        np.testing.assert_allclose(scatter(c, w), add_at, rtol=0, atol=1e-14)
+
+
 def _fd_jacobian(fun, x, eps=1e-6):
     x = x.ravel()
     cols = []

@@ -56,22 +56,81 @@ def incidence(cloth: Cloth):
     return inc
 
 
+def _flat_matrices(cloth: Cloth):
+    """Cached scalar CSR matrices acting on flat (raveled) arrays of 3-vectors.
+
+    ``diff`` (3E × 3N) and ``sum`` (3N × 3E) are the incidence products of
+    :func:`spring_diff` and :func:`scatter` for (E, 3) / (N, 3) arrays, one row per
+    coordinate (kron with I₃). ``diff_axes`` and ``sum_axes`` are the same products for
+    per-spring vectors stored axis by axis, shape (3, E): row a·E + e is coordinate a of
+    spring e, so each of d[0], d[1], d[2] is contiguous. One product of a scalar matrix
+    with a vector (scipy's csr_matvec) is several times faster than an N × E matrix
+    times an (N, 3) array (csr_matvecs). The entries of every row keep the spring order
+    of :func:`incidence`, so the sums are added in the same order, bit for bit.
+    """
+    mats = cloth._cache.get("flat_matrices")
+    if mats is None:
+        e = cloth.n_springs
+        signed = incidence(cloth)[0]
+        total = sp.kron(signed, I3, format="csr")          # +w at i, −w at j (3N × 3E)
+        diff = (-total.T).tocsr()                          # x_j − x_i (3E × 3N)
+        # row a·E + e of the axis-by-axis layout is row 3e + a of the per-spring one
+        axes = (3 * np.arange(e)[None, :] + np.arange(3)[:, None]).ravel()
+        mats = {"diff": diff, "sum": total, "diff_axes": diff[axes], "sum_axes": total[:, axes]}
+        for m in mats.values():
+            m.sort_indices()
+        cloth._cache["flat_matrices"] = mats
+    return mats
+
+
 def spring_diff(cloth: Cloth, x):
     """x_j − x_i for every spring, shape (E, 3).
 
-    A product with the cached E × N difference matrix (−1 at i, +1 at j in each row):
-    bit for bit the same as gathering both ends, about three times faster."""
-    D = cloth._cache.get("difference")
-    if D is None:
-        D = (-incidence(cloth)[0].T).tocsr()
-        cloth._cache["difference"] = D
-    return D @ x
+    A product with the cached 3E × 3N difference matrix (−1 at i, +1 at j): bit for bit
+    the same as gathering both ends, and faster."""
+    return (_flat_matrices(cloth)["diff"] @ np.ravel(x)).reshape(-1, 3)
+
+
+def spring_diff_axes(cloth: Cloth, x):
+    """x_j − x_i for every spring stored axis by axis, shape (3, E): rows x, y, z.
+
+    The same numbers as ``spring_diff(cloth, x).T``; each row is contiguous, so
+    per-spring formulas on d[0], d[1], d[2] run at full speed."""
+    return (_flat_matrices(cloth)["diff_axes"] @ np.ravel(x)).reshape(3, -1)
+
+
+def norm_axes(d, out=None):
+    """|d| of vectors stored axis by axis, (3, E) → (E,): √(d_x² + d_y² + d_z²)."""
+    return np.sqrt(np.einsum("ae,ae->e", d, d, out=out), out=out)
+
+
+def dot_axes(a, b, out=None):
+    """a · b of vectors stored axis by axis, (3, E) → (E,): a_x b_x + a_y b_y + a_z b_z."""
+    return np.einsum("ae,ae->e", a, b, out=out)
+
+
+def workspace(cloth: Cloth):
+    """Scratch arrays of one value per spring (cached), reused by every step.
+
+    Only for values that never leave the function that fills them."""
+    ws = cloth._cache.get("spring_ws")
+    if ws is None:
+        names = ("length", "inv", "mag", "rate", "diag_length", "diag_ratio")
+        ws = cloth._cache["spring_ws"] = {name: np.empty(cloth.n_springs) for name in names}
+    return ws
+
+
+def weight(cloth: Cloth):
+    """m_i g for every particle, shape (N, 3) (cached; do not modify)."""
+    w = cloth._cache.get("weight")
+    if w is None:
+        w = cloth._cache["weight"] = cloth.mass[:, None] * cloth.gravity
+    return w
 
 
 def spring_lengths(cloth: Cloth, x):
     """|x_j − x_i| for every spring, shape (E,)."""
-    d = spring_diff(cloth, x)
-    return np.sqrt(d[:, 0] ** 2 + d[:, 1] ** 2 + d[:, 2] ** 2)
+    return norm_axes(spring_diff_axes(cloth, x))
 
 
 def spring_geometry(cloth: Cloth, x):
@@ -87,7 +146,12 @@ def scatter(cloth: Cloth, w):
     """Σ over springs: +w on particle i, −w on particle j, shape (N, 3).
 
     A sparse incidence-matrix product (the vectorised form of np.add.at)."""
-    return incidence(cloth)[0] @ w
+    return (_flat_matrices(cloth)["sum"] @ np.ravel(w)).reshape(-1, 3)
+
+
+def scatter_axes(cloth: Cloth, w):
+    """:func:`scatter` of per-spring vectors stored axis by axis, w of shape (3, E)."""
+    return (_flat_matrices(cloth)["sum_axes"] @ np.ravel(w)).reshape(-1, 3)
 
 
 @dataclass(frozen=True)
@@ -151,11 +215,12 @@ def _diagnostics(cloth, x, v):
 
     Any NaN or inf in x or v makes one of the last three non-finite (x enters x·g, with
     0·inf = NaN), so finiteness needs no pass of its own."""
-    d = spring_diff(cloth, x)
-    length = np.sqrt(np.einsum("ea,ea->e", d, d))
+    ws = workspace(cloth)
+    length = norm_axes(spring_diff_axes(cloth, x), out=ws["diag_length"])
     v2 = np.einsum("na,na->n", v, v)
-    smax = float(np.max(length / cloth.rest_lengths)) if cloth.n_springs else 1.0
-    mgx = float(np.einsum("n,na,a->", cloth.mass, x, cloth.gravity))
+    ratio = np.divide(length, cloth.rest_lengths, out=ws["diag_ratio"])     # l / l⁰
+    smax = float(ratio.max()) if cloth.n_springs else 1.0
+    mgx = dot(weight(cloth).ravel(), np.ravel(x))                          # Σ m g·x
     return length, v2, smax, float(np.max(v2)), mgx
 
 
@@ -191,7 +256,7 @@ def finish_step(cloth, x_old, v_old, x, v, result, blowup_strain, blowup_speed):
     length, v2, smax, _, mgx = diag
     result.x, result.v = x, v
     result.max_strain = smax
-    stretch = length - cloth.rest_lengths
+    stretch = np.subtract(length, cloth.rest_lengths, out=workspace(cloth)["diag_ratio"])
     # E = ½ Σ m |v|² + ½ Σ k (l − l⁰)² − Σ m g·x
     result.energy = (0.5 * dot(cloth.mass, v2) + 0.5 * float(np.einsum("e,e,e->", cloth.k, stretch,
                                                                          stretch)) - mgx)

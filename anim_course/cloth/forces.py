@@ -24,8 +24,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._core import (I3, assemble, block_sum, check_state, dot, scatter, spring_diff,
-                    spring_geometry, spring_lengths)
+from ._core import (I3, assemble, block_sum, check_state, dot, dot_axes, norm_axes,
+                    scatter_axes, spring_diff_axes, spring_geometry, spring_lengths, weight,
+                    workspace)
 from .model import Cloth
 
 __all__ = [
@@ -122,20 +123,26 @@ def spring_forces(cloth: Cloth, x, *, v=None):
            [-5.,  0.,  0.]])
     """
     x = check_state(cloth, x)
-    d = spring_diff(cloth, x)
+    ws = workspace(cloth)                  # scratch arrays, one value per spring
+    d = spring_diff_axes(cloth, x)         # x_j − x_i, rows d[0], d[1], d[2] (x, y, z)
+    length = norm_axes(d, out=ws["length"])
+    inv = ws["inv"]                        # 1 / l (0 for a zero-length spring)
+    inv[:] = 0.0
+    np.divide(1.0, length, out=inv, where=length > 0)
+    # lecture 14, Hooke: f_ij = k_ij (|x_j − x_i| − l⁰_ij) (x_j − x_i)/|x_j − x_i|
+    mag = np.subtract(length, cloth.rest_lengths, out=ws["mag"])
+    mag *= cloth.k
     if v is not None:
         v = check_state(cloth, v, "v")
-        dv = spring_diff(cloth, v)
-    length = np.sqrt(d[:, 0] ** 2 + d[:, 1] ** 2 + d[:, 2] ** 2)
-    inv = 1.0 / np.where(length > 0, length, np.inf)
-    # lecture 14, Hooke: f_ij = k_ij (|x_j − x_i| − l⁰_ij) (x_j − x_i)/|x_j − x_i|
-    mag = cloth.k * (length - cloth.rest_lengths)
-    if v is not None:
+        dv = spring_diff_axes(cloth, v)    # v_j − v_i
         # spring damping along the spring: k_d ((v_j − v_i) · u),  u = d / l
-        mag += cloth.k_d * (dv[:, 0] * d[:, 0] + dv[:, 1] * d[:, 1] + dv[:, 2] * d[:, 2]) * inv
+        rate = dot_axes(dv, d, out=ws["rate"])
+        rate *= cloth.k_d
+        rate *= inv
+        mag += rate
     mag *= inv
-    w = d * mag[:, None]                   # f_ij on i, one row per spring
-    return scatter(cloth, w)
+    d *= mag                               # f_ij on i, one column per spring
+    return scatter_axes(cloth, d)
 
 
 def total_force(cloth: Cloth, x, v):
@@ -175,10 +182,7 @@ def total_force(cloth: Cloth, x, v):
     x = check_state(cloth, x)
     v = check_state(cloth, v, "v")
     f = spring_forces(cloth, x, v=v)
-    weight = cloth._cache.get("weight")
-    if weight is None:
-        weight = cloth._cache["weight"] = cloth.mass[:, None] * cloth.gravity
-    f += weight
+    f += weight(cloth)                     # m_i g
     if cloth.drag:
         f -= cloth.drag * v
     return f
