@@ -13,7 +13,9 @@ widget. Cases, all in this run:
 * the pieces of one picture: render, PNG encode, JPEG encode;
 * the matplotlib fallback (no PyVista): one frame.
 
-What the browser adds (message, decode, paint) is measured by tests/browser/test_cloth.py.
+What the browser adds (messages, decode, paint) is measured by
+benchmarks/browser_cloth_frame.py (against the wiring before, in the same run) and printed by
+tests/browser/test_cloth.py.
 Run: ``python benchmarks/run.py cloth_widget``.
 """
 

@@ -275,15 +275,25 @@ def test_play_draws_cached_frames_without_recomputing():
 
     ex, runs, draws, panel = _pendulum_explorer()
     assert runs == [(1.0, 0.0)] and draws == [(5, 1.0)]
-    # the Play button sits with the frame slider, linked in the browser
+    # the Play button sits with the frame slider, linked in the kernel (not in the browser:
+    # a jslink made every move of the slider two round trips, the Play button's first)
     row = ex.widget.children[1]
     assert ex.play in row.children and ex.controls["frame"] in row.children
     assert ex.controls["frame"] not in ex.controls_box.children
     from ipywidgets.widgets.widget import _instances
 
-    links = [w for w in _instances.values() if isinstance(w, widgets.widgets.widget_link.Link)
-             and w.source == (ex.play, "value") and w.target == (ex.controls["frame"], "value")]
-    assert links
+    assert not [w for w in _instances.values() if isinstance(w, widgets.widgets.widget_link.Link)
+                and ex.play in (w.source[0], w.target[0])]
+    ex.play.value = 7                          # the Play button ticks: the frame follows
+    assert ex.controls["frame"].value == 7 and draws[-1] == (7, 1.0)
+    # the slider moved (by the student): the picture is redrawn before the Play button's
+    # value changes, so the new picture is the first message to leave the kernel
+    seen = []
+    ex.play.observe(lambda ch: seen.append((ch["new"], draws[-1][0])), names="value")
+    ex.controls["frame"].value = 9
+    assert seen == [(9, 9)] and ex.play.value == 9
+    ex.set(frame=5)                            # from code, as the student would
+    assert ex.play.value == 5 and draws[-1] == (5, 1.0)
     pictures = set()
     for k in range(0, 40, 8):                  # playing: draws only
         ex.controls["frame"].value = k

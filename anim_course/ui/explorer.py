@@ -151,8 +151,9 @@ class Explorer:
         result is drawn.
     play : str, optional
         The name of an integer control (usually ``"frame"``) that gets a Play button
-        over it; the button moves the slider in the browser and each frame is drawn by
-        ``draw``. A float control may be played too (the button steps along its grid).
+        over it; each tick of the button moves the slider (the two are linked in the
+        kernel: one message per frame) and the frame is drawn by ``draw``. A float
+        control may be played too (the button steps along its grid).
     frames : callable, optional
         ``frames(result)`` gives the number of frames of a computed result; the
         ``play`` control's range then follows each result (0 … frames − 1).
@@ -293,6 +294,8 @@ class Explorer:
                 w.observe(self._on_frame, names="value")
             elif self.run_button is None:
                 w.observe(self._on_change, names="value")
+        if self.play is not None:  # after the frame observer: the picture leaves first
+            self._link_player(self.controls[play])
         self.controls_box = widgets.HBox(box_items, layout={"flex_flow": "row wrap"})
         rows = [self.controls_box]
         if play_row:
@@ -321,12 +324,30 @@ class Explorer:
         if isinstance(ctrl, widgets.IntSlider):
             play = widgets.Play(value=ctrl.value, min=ctrl.min, max=ctrl.max, step=ctrl.step,
                                 interval=int(interval), description="play")
-            widgets.jslink((play, "value"), (ctrl, "value"))  # moves in the browser
-            return play, [play, ctrl]
-        # a float control: the button counts grid points and the kernel maps them to values
-        n = int(round((ctrl.max - ctrl.min) / ctrl.step))
-        play = widgets.Play(value=int(round((ctrl.value - ctrl.min) / ctrl.step)), min=0, max=n,
-                            step=1, interval=int(interval), description="play")
+        else:  # a float control: the button counts grid points, the kernel maps them to values
+            n = int(round((ctrl.max - ctrl.min) / ctrl.step))
+            play = widgets.Play(value=int(round((ctrl.value - ctrl.min) / ctrl.step)), min=0,
+                                max=n, step=1, interval=int(interval), description="play")
+        return play, [play, ctrl]
+
+    def _link_player(self, ctrl) -> None:
+        """Keep the Play button and its control together, in the kernel.
+
+        A link in the browser (``jslink``) made every move of the slider send two
+        messages, the Play button's and then the slider's, each a round trip through the
+        kernel with its own busy/idle status, so the new picture waited behind the Play
+        button's round trip (07_cloth's frame slider in JupyterLab, two cores at a load
+        average of about 5: 189 ms from the key to the new picture on screen, 143 ms
+        linked here; benchmarks/browser_cloth_frame.py measures both in one run).
+        Linked here, a move of the slider is one message, and the Play button's new
+        value leaves the kernel after the picture (this runs after the frame observer is
+        registered). Playing is one message per frame too (the button's); the slider
+        follows from the kernel with the picture.
+        """
+        play = self.play
+        if isinstance(ctrl, widgets.IntSlider):
+            self._play_link = widgets.link((play, "value"), (ctrl, "value"))
+            return
 
         def to_value(change):
             v = snap_value(ctrl, min(ctrl.max, ctrl.min + change["new"] * ctrl.step))
@@ -340,7 +361,6 @@ class Explorer:
 
         play.observe(to_value, names="value")
         ctrl.observe(to_index, names="value")
-        return play, [play, ctrl]
 
     def _set_frames(self, n: int) -> None:
         ctrl = self.controls[self.play_name]

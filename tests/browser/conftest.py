@@ -113,6 +113,10 @@ def notebook_server(name, argv, probe="/", env=None):
     port = free_port()
     env = dict(os.environ if env is None else env, ANIM_COURSE_PYVISTA_BACKEND="static")
     env.pop("ANIM_COURSE_TESTING", None)
+    # the kernels import the library of this checkout (a shared virtualenv's editable
+    # install may point at another one: a worktree's browser tests would run main's code)
+    env["PYTHONPATH"] = os.pathsep.join(
+        [str(ROOT)] + [p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p])
     log_path = work / f"{name}.log"
     log = open(log_path, "w")
     proc = subprocess.Popen(argv(work, port), stdout=log, stderr=subprocess.STDOUT, env=env,
@@ -177,6 +181,57 @@ def quick_lab_server():
 
 
 # --- helpers for tests that drive widgets -------------------------------------------------
+
+#: Installed on a picture (an ``<img>``) by :func:`frame_timer`: in the page's own clock,
+#: when each key was pressed and when each new picture of the ``<img>`` was on screen.
+_FRAME_TIMER_JS = """(img) => {
+  const rec = window.__frameTimer = window.__frameTimer || {keys: [], shown: []};
+  if (img.__frameTimer) return;
+  img.__frameTimer = true;
+  // the key event's own time stamp: when the key was pressed, not when the page got to it
+  document.addEventListener('keydown', e => rec.keys.push(e.timeStamp), true);
+  new MutationObserver(() => {
+    const arrived = performance.now();      // the widget set the new picture's src
+    const done = () => {                    // after the next frame's rendering steps
+      requestAnimationFrame(() => {
+        const ch = new MessageChannel();
+        ch.port1.onmessage = () => rec.shown.push([arrived, performance.now()]);
+        ch.port2.postMessage(0);
+      });
+    };
+    img.decode().then(done, done);
+  }).observe(img, {attributes: true, attributeFilter: ['src']});
+}"""
+
+
+def frame_timer(image):
+    """Start timing key presses against new pictures of ``image`` (a Playwright locator).
+
+    Measured inside the page, so nothing polls the page while a frame is on its way:
+    from the key event's time stamp to the first rendering of the page after the new
+    picture is decoded (what the student sees). Returns ``press(handle, key)``, which
+    presses ``key`` on the locator ``handle``, waits for the new picture and returns
+    ``(total_ms, arrived_ms)``: key to picture on screen, and key to the picture's
+    message reaching the page.
+    """
+    page = image.page
+    image.evaluate(_FRAME_TIMER_JS)
+
+    def press(handle, key, timeout_s=30.0):
+        n = page.evaluate("() => window.__frameTimer.shown.length")
+        handle.press(key)
+        page.evaluate("""([n, ms]) => new Promise((ok, fail) => {
+            const t0 = performance.now();
+            const look = () => window.__frameTimer.shown.length > n ? ok()
+                : performance.now() - t0 > ms ? fail(new Error('no new picture'))
+                : setTimeout(look, 50);
+            look(); })""", [n, 1e3 * timeout_s])
+        key_t, (arrived, shown) = page.evaluate(
+            "n => [window.__frameTimer.keys.at(-1), window.__frameTimer.shown[n]]", n)
+        return shown - key_t, arrived - key_t
+
+    return press
+
 
 def write_notebook(path, cells):
     """Write a notebook of code cells (each a string) for a test to open."""

@@ -1,16 +1,18 @@
 """07_cloth, the flagship, in JupyterLab at its defaults: when the side-by-side panel first
 appears the explicit sheet has visibly blown up next to the calm implicit one, and the panel
-redraws a frame quickly (the time is measured and printed)."""
+redraws a frame quickly (the time, key press to new picture on screen, is measured inside
+the page and printed; benchmarks/browser_cloth_frame.py gives the figure against a baseline)."""
 
 from __future__ import annotations
 
 import io
+import os
 import time
 
 import numpy as np
 import pytest
 
-from .conftest import offline_page
+from .conftest import frame_timer, offline_page, slider_readouts
 from .test_jupyterlab import run_all
 
 pytestmark = pytest.mark.browser
@@ -66,15 +68,32 @@ def test_cloth_comparison_shows_the_blow_up_at_first_sight(browser, lab_server, 
         assert at_defaults > 3 * at_start and at_defaults - at_start > 0.005, (
             f"explicit vs implicit pixel difference {at_defaults:.4f} at the defaults, "
             f"{at_start:.4f} at the flat start")
-        # one frame forward, several times: the time from key press to the new picture
+        # one frame forward, several times: from the key press to the new picture on
+        # screen, timed inside the page (nothing polls the page while a frame is on its way)
+        press = frame_timer(img)
         times = []
-        for _ in range(5):
-            before = src(img)
-            handle.press("ArrowRight")
-            times.append(wait_for_new_src(img, before))
-        ms = 1e3 * float(np.median(times))
-        print(f"\n07_cloth: implicit panel update per frame (32x32 cells) {ms:.0f} ms in the browser")
+        for _ in range(7):
+            times.append(press(handle, "ArrowRight"))
+            page.wait_for_timeout(500)                        # the trailing messages settle
+        ms = float(np.median([t for t, _ in times]))
+        arrived = float(np.median([a for _, a in times]))
+        load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
+        print(f"\n07_cloth: implicit panel update per frame (32x32 cells) {ms:.0f} ms in the "
+              f"browser, key to picture on screen (its message reached the page after "
+              f"{arrived:.0f} ms; load average {load}; benchmarks/browser_cloth_frame.py "
+              f"compares with the wiring before)")
         assert ms < 2000, f"a frame took {ms:.0f} ms to appear"
+        # Play (linked to the frame slider in the kernel) moves the slider and the picture
+        frame_at = int(slider_readouts(out)["frame"])
+        before = src(img)
+        play_pause = out.locator(".widget-play button").first   # one button: play, pause
+        play_pause.click()
+        page.wait_for_timeout(1500)
+        play_pause.click()
+        page.wait_for_timeout(800)
+        played_to = int(slider_readouts(out)["frame"])
+        assert played_to > frame_at and src(img) != before, (
+            f"Play: the frame slider went from {frame_at} to {played_to}")
         assert not page.outside_requests, page.outside_requests[:5]
     finally:
         page.close()
