@@ -14,8 +14,9 @@ built once per cloth: the bilinear interpolation P from each grid to the next fi
 the linear map that takes the 3×3 blocks of a matrix to the blocks of its Galerkin coarse
 matrix Pᵀ A P (the sparsity pattern never changes, so this is one sparse product per
 level and step). Per step: the coarse matrices, the inverses of their 3×3 diagonal blocks
-(the smoother is damped block Jacobi) and a sparse factorisation (SuperLU) of the coarsest
-one, which is solved exactly.
+(the smoother is damped block Jacobi) and a banded Cholesky factor of the coarsest one,
+which is solved exactly (numbered row by row, a grid of n points a side has a band of about
+6n + 5 entries).
 
 References
 ----------
@@ -31,7 +32,7 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sp
-import scipy.sparse.linalg as spla
+import scipy.linalg as sla
 
 from ._core import block_pattern
 from .model import Cloth
@@ -202,7 +203,7 @@ class GridMultigrid:
         A grid cloth (made by :func:`~anim_course.cloth.model.grid`).
     coarsest : int, optional
         Coarsen until the grid has at most this many points per side; that grid is
-        solved exactly (a sparse LU factorisation, single-threaded, refactored each step).
+        solved exactly (a banded Cholesky factor, LAPACK's pbtrf, refactored each step).
         The smooth error of a draped sheet is corrected better by a larger coarsest grid:
         cotton sheet, 32 × 32, 11 CG iterations with 9 against 16 with 5.
     omega : float, optional
@@ -238,6 +239,7 @@ class GridMultigrid:
                              f"{coarsest} particles on a side for multigrid")
         self.omega = float(omega)
         self.dtype = np.dtype(dtype)
+        self._band = None                    # where the coarsest matrix goes in its band
         self.pinned = cloth.pinned
         free = cloth.free.astype(float)
         pat = block_pattern(cloth)
@@ -312,14 +314,25 @@ class GridMultigrid:
             level.A.set_blocks(data)
             self.smoothers.append(
                 level.D.set_blocks(block_jacobi_inverse(data[level.diag_pos])).matrix)
-        coarse = self.levels[-1].A.matrix.astype(np.float64).tocsc()
-        self.coarse = spla.splu(coarse, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                                options={"SymmetricMode": True})
+        self.coarse = sla.cholesky_banded(self._banded(self.levels[-1].A.matrix))
         return self
+
+    def _banded(self, C):
+        """The upper band of the coarsest matrix C (CSR, fixed pattern), as LAPACK stores it."""
+        if self._band is None:
+            coo = C.tocoo()
+            upper = coo.col >= coo.row
+            u = int((coo.col - coo.row).max())
+            self._band = (u, upper, (u + coo.row[upper] - coo.col[upper], coo.col[upper]))
+        u, upper, where = self._band
+        ab = np.zeros((u + 1, C.shape[0]))
+        ab[where] = C.data[upper]           # CSR data is in row-major (COO) order
+        return ab
 
     def _vcycle(self, depth, b):
         if depth == len(self.levels):
-            return self.coarse.solve(b.astype(np.float64)).astype(self.dtype)
+            return sla.cho_solve_banded((self.coarse, False), b.astype(np.float64)
+                                        ).astype(self.dtype)
         A = self.fine_matrix if depth == 0 else self.levels[depth - 1].A.matrix
         D, w = self.smoothers[depth], self.omega
         fine = depth == 0
