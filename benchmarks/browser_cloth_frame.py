@@ -55,13 +55,6 @@ cmp = cw.compare_methods(h=1 / 30, k=1e4, k_d=0.05, density=0.2)
 display(cmp)"""
 
 
-def lab_argv(work, port):
-    return [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ip", "127.0.0.1",
-            "--port", str(port), "--ServerApp.token=", "--ServerApp.password=",
-            "--ServerApp.disable_check_xsrf=True", "--allow-root", "--LabApp.news_url=",
-            f"--ServerApp.root_dir={work}"]
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=12, help="frames timed per case")
@@ -72,7 +65,7 @@ def main(argv=None) -> int:
     import nbformat
     from playwright.sync_api import sync_playwright
 
-    from tests.browser.conftest import (CHROMIUM_ARGS, chromium_path, frame_timer,
+    from tests.browser.conftest import (CHROMIUM_ARGS, chromium_path, frame_timer, lab_argv,
                                         lab_run_all, notebook_server, offline_page)
 
     exe = chromium_path()

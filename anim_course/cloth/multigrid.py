@@ -31,8 +31,8 @@ block-diagonal preconditioner).
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
 import scipy.linalg as sla
+import scipy.sparse as sp
 
 from ._core import block_pattern
 from .model import Cloth
@@ -266,7 +266,7 @@ class GridMultigrid:
         The coarsest grid is 9 × 9 for sheets of up to 33 particles a side and 17 × 17 for
         larger ones: an exact solve on more of the smooth error pays for its factorisation
         there (cotton sheet, 64 × 64 cells: 14 CG iterations instead of 20, about 20 %
-        less time per step; 128 × 128: 24 instead of 30).
+        less time per step; 128 × 128: 25 instead of 31).
 
         Parameters
         ----------

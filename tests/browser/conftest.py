@@ -147,16 +147,18 @@ def notebook_server(name, argv, probe="/", env=None):
         shutil.rmtree(work, ignore_errors=True)
 
 
+def lab_argv(work, port):
+    """The command line of a JupyterLab on 127.0.0.1 with no token, serving ``work``."""
+    return [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ip", "127.0.0.1",
+            "--port", str(port), "--ServerApp.token=", "--ServerApp.password=",
+            "--ServerApp.disable_check_xsrf=True", "--allow-root", "--LabApp.news_url=",
+            f"--ServerApp.root_dir={work}"]
+
+
 @pytest.fixture(scope="session")
 def lab_server():
     """JupyterLab on 127.0.0.1, no token, serving a copy of notebooks/."""
-    def argv(work, port):
-        return [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ip", "127.0.0.1",
-                "--port", str(port), "--ServerApp.token=", "--ServerApp.password=",
-                "--ServerApp.disable_check_xsrf=True", "--allow-root", "--LabApp.news_url=",
-                f"--ServerApp.root_dir={work}"]
-
-    with notebook_server("lab", argv, probe="/api/status") as url:
+    with notebook_server("lab", lab_argv, probe="/api/status") as url:
         yield url
 
 
@@ -169,14 +171,8 @@ def quick_lab_server():
     depend on the sizes, and the full ones cost CI minutes (04_crowds: 155 s instead of
     about 40). The tests of particular panels keep :func:`lab_server` (full sizes).
     """
-    def argv(work, port):
-        return [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ip", "127.0.0.1",
-                "--port", str(port), "--ServerApp.token=", "--ServerApp.password=",
-                "--ServerApp.disable_check_xsrf=True", "--allow-root", "--LabApp.news_url=",
-                f"--ServerApp.root_dir={work}"]
-
     env = dict(os.environ, ANIM_COURSE_QUICK="1")
-    with notebook_server("lab-quick", argv, probe="/api/status", env=env) as url:
+    with notebook_server("lab-quick", lab_argv, probe="/api/status", env=env) as url:
         yield url
 
 
