@@ -32,7 +32,9 @@ def direct_dv(c, x, v):
     dv = np.zeros_like(b)
     dv.reshape(-1, 3)[c.pinned] = -v[c.pinned]
     rhs = b - A @ dv
-    dv[free] = spla.spsolve(A.tocsr()[free][:, free].tocsc(), rhs[free])
+    lu = spla.splu(A.tocsr()[free][:, free].tocsc(), permc_spec="MMD_AT_PLUS_A",
+                   diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+    dv[free] = lu.solve(rhs[free])
     return dv
 
 
@@ -84,3 +86,18 @@ def test_multigrid_needs_a_grid():
         GridMultigrid(make_cloth(np.eye(3), [[0, 1], [1, 2]]))
     with pytest.raises(ValueError, match="more than 9"):
         GridMultigrid(grid(4, 4))
+
+
+@pytest.mark.parametrize("cells, coarsest", [(32, 9), (64, 17), (128, 33)])
+def test_the_hierarchy_of_a_sheet_stops_two_grids_down(cells, coarsest):
+    mg = GridMultigrid.for_cloth(cotton(cells))
+    assert len(mg.levels) == 2 and mg.levels[-1].n == coarsest ** 2
+
+
+def test_multigrid_cg_agrees_with_the_direct_solve_on_a_fine_sheet():
+    c = cotton(128)                      # coarsest grid 33 × 33, solved by banded Cholesky
+    run = simulate(c, method="implicit", h=H, steps=4, tol=1e-6)
+    ref = direct_dv(c, run.x, run.v)
+    s = step_implicit(c, run.x, run.v, H, tol=1e-4)
+    err = np.linalg.norm((s.v - run.v).ravel() - ref) / np.linalg.norm(ref)
+    assert s.ok and err <= 10 * 1e-4, (s.cg_iterations, err)

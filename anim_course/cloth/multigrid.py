@@ -263,10 +263,11 @@ class GridMultigrid:
     def for_cloth(cls, cloth: Cloth):
         """The cloth's multigrid hierarchy, built on first use and cached.
 
-        The coarsest grid is 9 × 9 for sheets of up to 33 particles a side and 17 × 17 for
-        larger ones: an exact solve on more of the smooth error pays for its factorisation
-        there (cotton sheet, 64 × 64 cells: 14 CG iterations instead of 20, about 20 %
-        less time per step; 128 × 128: 25 instead of 31).
+        Coarsening stops at 9 points a side for sheets of up to 33 particles a side, at
+        17 up to 65 and at 33 beyond (so 32, 64 and 128 cells are coarsened twice). An
+        exact solve on more of the smooth error pays for its factorisation there (cotton
+        sheet, 64 × 64 cells: 14 CG iterations instead of 19 with 9 × 9, about 12 % less
+        time per step; 128 × 128: 15 instead of 25 with 17 × 17, about 30 % less).
 
         Parameters
         ----------
@@ -279,7 +280,8 @@ class GridMultigrid:
         """
         mg = cloth._cache.get("multigrid")
         if mg is None:
-            coarsest = 9 if max(cloth.shape or (0,)) <= 33 else 17
+            side = max(cloth.shape or (0,))
+            coarsest = 9 if side <= 33 else 17 if side <= 65 else 33
             mg = cloth._cache["multigrid"] = cls(cloth, coarsest=coarsest)
         return mg
 
