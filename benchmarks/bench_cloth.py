@@ -51,6 +51,9 @@ TOL = 1e-4
 SIZES = (16, 32, 64, 128)
 TARGETS_IMPLICIT = {"cotton": {32: 10.0, 64: 40.0, 128: 200.0}, "heavy": {}}
 TARGETS_EXPLICIT = {64: 2.0}
+#: Runs per timed step: about a second of steps each, so that the median is not one of the
+#: machine's slow spells (two shared cores; the same case has varied 1.5× between runs).
+REPEAT = {16: 41, 32: 41, 64: 21, 128: 7}
 LOOSE = {"blowup_strain": 1e6, "blowup_speed": 1e6}     # time the step, whatever the state
 
 
@@ -112,7 +115,7 @@ for kind in ("cotton", "heavy"):
             f"implicit step, multigrid PCG, {label}",
             (lambda c=cloth, x=x, v=v: implicit(c, x, v, "multigrid")),
             baseline=base, target_ms=TARGETS_IMPLICIT[kind].get(cells),
-            repeat=9 if cells <= 64 else 3, note=note(cloth, x, v, vd, s, smax)))
+            repeat=REPEAT[cells], note=note(cloth, x, v, vd, s, smax)))
         if kind == "cotton" and cells <= 64:
             s = implicit(cloth, x, v, "block")
             CASES.append(Case(
@@ -124,7 +127,7 @@ for kind in ("cotton", "heavy"):
             CASES.append(Case(
                 f"explicit step, {label}",
                 (lambda c=cloth, x=x, v=v: step_explicit(c, x, v, h_exp, **LOOSE)),
-                target_ms=TARGETS_EXPLICIT.get(cells), repeat=25))
+                target_ms=TARGETS_EXPLICIT.get(cells), repeat=8 * REPEAT[cells]))
 
 
 TAICHI_SIZES = (32, 64)
@@ -163,7 +166,7 @@ def _taichi_cases():
         finally:
             ti.linalg.SparseMatrixBuilder = builder
         cases.append(Case(f"taichi implicit mass–spring example (CPU), {n}x{n}",
-                          (lambda sim=sim: sim.update(H)), repeat=9 if n <= 32 else 5,
+                          (lambda sim=sim: sim.update(H)), repeat=REPEAT[n],
                           note="peer: a 2D sheet (2 unknowns per particle, no bending "
                                "springs), float32, direct sparse LDLᵀ each step"))
     return cases
@@ -178,7 +181,7 @@ for n, peer in zip(TAICHI_SIZES, TAICHI):
         CASES.append(Case(
             f"implicit step, multigrid PCG, cotton {n}x{n}, against taichi",
             (lambda c=cloth, x=x, v=v: implicit(c, x, v, "multigrid")),
-            baseline=peer.figure, repeat=9 if n <= 32 else 5,
+            baseline=peer.figure, repeat=REPEAT[n],
             note="the course's 3D step (3 unknowns per particle, bending springs too)"))
 
 
