@@ -101,3 +101,14 @@ def test_multigrid_cg_agrees_with_the_direct_solve_on_a_fine_sheet():
     s = step_implicit(c, run.x, run.v, H, tol=1e-4)
     err = np.linalg.norm((s.v - run.v).ravel() - ref) / np.linalg.norm(ref)
     assert s.ok and err <= 10 * 1e-4, (s.cg_iterations, err)
+
+
+def test_an_indefinite_system_is_reported_not_raised():
+    # every spring at half its rest length, transverse stiffness kept: A is indefinite,
+    # so the coarsest grid has no Cholesky factor
+    c = cotton(32)
+    x, v = 0.5 * c.x0, np.zeros_like(c.x0)
+    with pytest.warns(RuntimeWarning, match="not positive definite"):
+        s = step_implicit(c, x, v, H, definite=False)
+    assert s.status == "cg_not_converged" and "positive definite" in s.message
+    assert step_implicit(c, x, v, H).ok          # the default drops that term

@@ -323,7 +323,9 @@ def step_implicit(cloth: Cloth, x, v, h, *, tol=1e-4, max_iter=500, precondition
         P⁻¹ of the conjugate gradients: a geometric multigrid V-cycle
         (:class:`~anim_course.cloth.multigrid.GridMultigrid`, grid cloths only), Baraff and
         Witkin's block Jacobi (inverse 3×3 diagonal blocks), Jacobi, or none. ``"auto"``:
-        multigrid for a grid larger than 9 × 9, else block Jacobi.
+        multigrid for a grid larger than 9 × 9, else block Jacobi. When the coarsest
+        grid's matrix is not positive definite (``definite=False`` under compression),
+        multigrid gives way to block Jacobi, and CG reports an indefinite direction.
     definite : bool, optional
         Drop the transverse stiffness of compressed springs (keeps the matrix positive
         definite under buckling; see :func:`~anim_course.cloth.forces.spring_jacobian_blocks`).
@@ -374,15 +376,18 @@ def step_implicit(cloth: Cloth, x, v, h, *, tol=1e-4, max_iter=500, precondition
         preconditioner = "multigrid" if cloth.shape and max(cloth.shape) > 9 else "block"
     A_csr = ws["A_csr"].set_blocks(A.data).matrix
     if preconditioner == "multigrid":
-        precond = GridMultigrid.for_cloth(cloth).update(A, fine=A_csr)   # multigrid.py
-    elif preconditioner == "block":
+        try:
+            precond = GridMultigrid.for_cloth(cloth).update(A, fine=A_csr)   # multigrid.py
+        except np.linalg.LinAlgError:    # no Cholesky factor of the coarsest grid: A is
+            preconditioner = "block"     # indefinite there, CG will say so if it meets it
+    if preconditioner == "block":
         precond = BlockJacobi(ws["diag"])                          # Baraff–Witkin
     elif preconditioner == "diagonal":
         dinv = 1.0 / ws["diag"][:, ::4].ravel()
 
         def precond(r):
             return dinv * r
-    else:
+    elif preconditioner == "none":
         precond = None
     z = np.zeros(3 * n)
     z.reshape(n, 3)[cloth.pinned] = -v[cloth.pinned]       # pinned: v^{t+h} = 0

@@ -316,7 +316,8 @@ class GridMultigrid:
             level.A.set_blocks(data)
             self.smoothers.append(
                 level.D.set_blocks(block_jacobi_inverse(data[level.diag_pos])).matrix)
-        self.coarse = sla.cholesky_banded(self._banded(self.levels[-1].A.matrix))
+        self.coarse = sla.cholesky_banded(self._banded(self.levels[-1].A.matrix),
+                                          check_finite=False)
         return self
 
     def _banded(self, C):
@@ -333,8 +334,8 @@ class GridMultigrid:
 
     def _vcycle(self, depth, b):
         if depth == len(self.levels):
-            return sla.cho_solve_banded((self.coarse, False), b.astype(np.float64)
-                                        ).astype(self.dtype)
+            return sla.cho_solve_banded((self.coarse, False), b.astype(np.float64),
+                                        check_finite=False).astype(self.dtype)
         A = self.fine_matrix if depth == 0 else self.levels[depth - 1].A.matrix
         D, w = self.smoothers[depth], self.omega
         fine = depth == 0
